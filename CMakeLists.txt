@@ -1,0 +1,47 @@
+cmake_minimum_required(VERSION 3.25)
+project(rigd VERSION 0.1.0 LANGUAGES CXX)
+
+option(RIG_WERROR "Treat compiler warnings as errors (CI turns this on)" OFF)
+option(RIG_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(RIG_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+option(RIG_HAL_SIM "Build the simulated-rig backend (hal/sim)" ON)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
+endif()
+
+include(GNUInstallDirs)
+
+find_package(Threads REQUIRED)
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(yaml-cpp REQUIRED)
+find_package(spdlog REQUIRED)
+
+# Warnings travel through an INTERFACE target so every rigd target gets the same set.
+add_library(rig_warnings INTERFACE)
+target_compile_options(rig_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion
+                                              -Wno-sign-conversion)
+if(RIG_WERROR)
+  target_compile_options(rig_warnings INTERFACE -Werror)
+endif()
+
+add_subdirectory(src)
+if(RIG_HAL_SIM)
+  add_subdirectory(hal/sim)
+endif()
+add_subdirectory(src/app)
+
+if(RIG_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(RIG_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
+endif()
+
+install(DIRECTORY config/ DESTINATION ${CMAKE_INSTALL_SYSCONFDIR}/rigd/examples
+        FILES_MATCHING PATTERN "*.yaml" PATTERN "*.csv")

@@ -1,0 +1,48 @@
+#pragma once
+// The controller interface. One controller instance drives one channel.
+//
+// configure-time work (parsing, sizing, allocation) happens in the constructor, which may throw.
+// reset() and step() run on the RT thread: noexcept, allocation-free, lock-free.
+
+#include <span>
+#include <string_view>
+
+#include "rig/signals.hpp"
+#include "rig/status.hpp"
+
+namespace rig::control {
+
+struct StepInput {
+  const ChannelSample& y;        // measured (and estimated) signals of this channel
+  const ChannelReference& r;     // desired trajectory of the controlled variable + far-end motion
+  double t_s;                    // loop time
+  double dt_s;                   // nominal period (the step size the discrete laws use)
+};
+
+// Up to this many named internal signals per controller go into telemetry.
+inline constexpr std::size_t kMaxInternals = 12;
+
+class Controller {
+ public:
+  virtual ~Controller() = default;
+
+  [[nodiscard]] virtual std::string_view type() const noexcept = 0;
+
+  // RT. Called on arm: clears integrators, filters and adaptive states so the first step starts
+  // from the measured state (bumpless start).
+  virtual void reset(const ChannelSample& y) noexcept = 0;
+
+  // RT. Computes the channel command (valve_V or drive_speed_radps) for this cycle. Returns
+  // StepStatus::error if it cannot produce a meaningful command; the loop then faults the rig.
+  // The loop itself checks the command for finiteness and saturates it.
+  [[nodiscard]] virtual StepStatus step(const StepInput& in, ChannelCommand& out) noexcept = 0;
+
+  // Names (with units, e.g. "p_term_V") of the internal signals, fixed at construction.
+  [[nodiscard]] virtual std::span<const std::string_view> internal_names() const noexcept {
+    return {};
+  }
+  // RT. Copies the current internal signals, in internal_names() order, into `out`.
+  virtual void internals(std::span<double> out) const noexcept { (void)out; }
+};
+
+}  // namespace rig::control

@@ -1,0 +1,36 @@
+#pragma once
+// The hardware abstraction every backend (sim, comedi, socketcan) implements.
+//
+// Life cycle: construct (parse config, may throw) -> open() (non-RT: open devices, drive outputs
+// safe) -> read()/write() each cycle (RT: noexcept, no allocation) -> safe() at any time, from
+// the RT thread or after it stopped -> close() (non-RT).
+
+#include <string_view>
+
+#include "rig/signals.hpp"
+#include "rig/status.hpp"
+
+namespace rig::hal {
+
+class Backend {
+ public:
+  virtual ~Backend() = default;
+
+  // Non-RT. Opens devices and leaves every output in its safe state.
+  [[nodiscard]] virtual SetupResult open() = 0;
+  // Non-RT. Releases devices; outputs are left safe.
+  virtual void close() noexcept = 0;
+
+  // RT. Fills every configured channel of `sample` (SI values and validity). `sample.t_s` is set
+  // by the loop before the call: a simulated plant integrates up to that instant, hardware
+  // ignores it.
+  [[nodiscard]] virtual StepStatus read(Sample& sample) noexcept = 0;
+  // RT. Writes the commands of every configured channel.
+  [[nodiscard]] virtual StepStatus write(const CommandSet& command) noexcept = 0;
+  // RT-safe. Drives every output to its safe value (valve null, drive quick-stop).
+  virtual void safe() noexcept = 0;
+
+  [[nodiscard]] virtual std::string_view name() const noexcept = 0;
+};
+
+}  // namespace rig::hal

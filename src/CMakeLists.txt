@@ -1,0 +1,31 @@
+# rig::core is the sum of the core modules, each its own static library so that a module's
+# dependencies stay visible (controllers need only the vocabulary and Eigen, say).
+#   rig_module(<name> [DEPS ...]) builds src/<name>/*.cpp into rig_<name>.
+function(rig_module name)
+  cmake_parse_arguments(ARG "" "" "DEPS" ${ARGN})
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${name}/*.cpp)
+  if(NOT sources)  # a module still being written: keep the build configurable
+    set(sources ${CMAKE_CURRENT_BINARY_DIR}/empty_${name}.cpp)
+    file(WRITE ${sources} "")
+  endif()
+  add_library(rig_${name} STATIC ${sources})
+  target_include_directories(rig_${name} PUBLIC ${PROJECT_SOURCE_DIR}/include
+                                         PRIVATE ${PROJECT_SOURCE_DIR}/src)
+  target_link_libraries(rig_${name} PUBLIC ${ARG_DEPS} PRIVATE rig_warnings)
+  set_target_properties(rig_${name} PROPERTIES POSITION_INDEPENDENT_CODE ON)
+endfunction()
+
+rig_module(config DEPS yaml-cpp)
+rig_module(scaling DEPS rig_config)
+rig_module(reference DEPS rig_config)
+rig_module(estimate DEPS rig_config)
+rig_module(control DEPS rig_config Eigen3::Eigen)
+rig_module(telemetry DEPS rig_config Threads::Threads)
+rig_module(safety DEPS rig_config)
+rig_module(rt DEPS rig_config rig_reference rig_estimate rig_control rig_telemetry rig_safety
+           Threads::Threads)
+
+add_library(rig_core INTERFACE)
+target_link_libraries(rig_core INTERFACE rig_config rig_reference rig_estimate rig_control
+                                         rig_telemetry rig_safety rig_rt rig_scaling)
+add_library(rig::core ALIAS rig_core)

@@ -1,0 +1,21 @@
+# rig_app: the command-line front end as a library (so integration tests and benchmarks drive
+# the same code as the binary); rigd: main() only.
+file(GLOB app_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+list(FILTER app_sources EXCLUDE REGEX ".*/rigd_main\\.cpp$")
+if(NOT app_sources)
+  set(app_sources ${CMAKE_CURRENT_BINARY_DIR}/empty_app.cpp)
+  file(WRITE ${app_sources} "")
+endif()
+add_library(rig_app STATIC ${app_sources})
+target_include_directories(rig_app PUBLIC ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR}/include)
+target_link_libraries(rig_app PUBLIC rig::core spdlog::spdlog PRIVATE rig_warnings)
+if(RIG_HAL_SIM)
+  target_link_libraries(rig_app PUBLIC rig::hal_sim)
+  target_compile_definitions(rig_app PUBLIC RIG_HAVE_HAL_SIM=1)
+endif()
+
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/rigd_main.cpp)
+  add_executable(rigd rigd_main.cpp)
+  target_link_libraries(rigd PRIVATE rig_app rig_warnings)
+  install(TARGETS rigd RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+endif()

@@ -1,0 +1,380 @@
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <sstream>
+
+#include "rig/config.hpp"
+
+namespace rig::config {
+
+std::string Error::str() const { return where + ": " + key + ": " + message; }
+
+bool Range::contains(double v) const noexcept {
+  if (!std::isfinite(v)) return false;
+  const bool above_lo = lo_open ? v > lo : v >= lo;
+  const bool below_hi = hi_open ? v < hi : v <= hi;
+  return above_lo && below_hi;
+}
+
+std::string Range::describe() const {
+  std::ostringstream s;
+  s.precision(10);
+  const bool has_lo = lo > -1e299;
+  const bool has_hi = hi < 1e299;
+  if (has_lo && has_hi) {
+    s << "in " << (lo_open ? "(" : "[") << lo << ", " << hi << (hi_open ? ")" : "]");
+  } else if (has_lo) {
+    s << (lo_open ? "> " : ">= ") << lo;
+  } else if (has_hi) {
+    s << (hi_open ? "< " : "<= ") << hi;
+  } else {
+    s << "finite";
+  }
+  return s.str();
+}
+
+namespace {
+
+std::string mark_text(const std::string& file, const YAML::Mark& m) {
+  if (m.is_null()) return file;
+  return file + ":" + std::to_string(m.line + 1) + ":" + std::to_string(m.column + 1);
+}
+
+std::string scalar_or_kind(const YAML::Node& n) {
+  if (n.IsScalar()) return "'" + n.Scalar() + "'";
+  if (n.IsSequence()) return "a list";
+  if (n.IsMap()) return "a map";
+  return "nothing";
+}
+
+// "a[0].b" and "a.0.b" name the same key; overrides are matched on the dotted form.
+std::string normalise_path(std::string path) {
+  std::string out;
+  for (char c : path) {
+    if (c == '[') {
+      out += '.';
+    } else if (c != ']') {
+      out += c;
+    }
+  }
+  return out;
+}
+
+std::vector<std::string> split_path(const std::string& path) {
+  std::vector<std::string> parts;
+  std::stringstream s(normalise_path(path));
+  std::string part;
+  while (std::getline(s, part, '.')) parts.push_back(part);
+  return parts;
+}
+
+bool is_index(const std::string& s) {
+  return !s.empty() && std::all_of(s.begin(), s.end(), [](char c) { return c >= '0' && c <= '9'; });
+}
+
+}  // namespace
+
+Reader::Reader(YAML::Node node, std::string file, std::string path,
+               std::shared_ptr<LoadContext> ctx)
+    : node_(std::move(node)), file_(std::move(file)), path_(std::move(path)), ctx_(std::move(ctx)) {}
+
+std::string Reader::key_path(std::string_view key) const {
+  if (path_.empty()) return std::string(key);
+  if (!key.empty() && key.front() == '[') return path_ + std::string(key);
+  return path_ + "." + std::string(key);
+}
+
+std::string Reader::where(std::string_view key) const {
+  const std::string dotted = normalise_path(key_path(key));
+  for (const auto& [path, origin] : ctx_->overrides) {
+    if (dotted == path || dotted.starts_with(path + ".")) return origin;
+  }
+  YAML::Node n = node_.IsMap() ? node_[std::string(key)] : YAML::Node();
+  return mark_text(file_, n.IsDefined() ? n.Mark() : node_.Mark());
+}
+
+void Reader::fail(std::string_view key, std::string message) {
+  ctx_->errors.push_back({where(key), key_path(key), std::move(message)});
+}
+
+void Reader::error(std::string_view key, std::string message) { fail(key, std::move(message)); }
+
+YAML::Node Reader::value(std::string_view key, bool required) {
+  declared_.emplace_back(key);
+  if (!node_.IsMap()) return YAML::Node();
+  YAML::Node n = node_[std::string(key)];
+  if (!n.IsDefined() || n.IsNull()) {
+    if (required) fail(key, "required key is missing");
+    return YAML::Node();
+  }
+  return n;
+}
+
+bool Reader::has(std::string_view key) const {
+  return node_.IsMap() && node_[std::string(key)].IsDefined() && !node_[std::string(key)].IsNull();
+}
+
+double Reader::number(std::string_view key, Range range, std::optional<double> fallback) {
+  YAML::Node n = value(key, !fallback);
+  if (!n) return fallback.value_or(0.0);
+  double v = 0.0;
+  if (!n.IsScalar() || !YAML::convert<double>::decode(n, v)) {
+    fail(key, "expected a number, got " + scalar_or_kind(n));
+    return fallback.value_or(0.0);
+  }
+  if (!range.contains(v)) {
+    std::ostringstream s;
+    s.precision(10);
+    s << "must be " << range.describe() << " (got " << n.Scalar() << ")";
+    fail(key, s.str());
+    return fallback.value_or(std::clamp(std::isfinite(v) ? v : 0.0, range.lo, range.hi));
+  }
+  return v;
+}
+
+std::int64_t Reader::integer(std::string_view key, std::int64_t lo, std::int64_t hi,
+                             std::optional<std::int64_t> fallback) {
+  YAML::Node n = value(key, !fallback);
+  if (!n) return fallback.value_or(lo);
+  std::int64_t v = 0;
+  if (!n.IsScalar() || !YAML::convert<std::int64_t>::decode(n, v)) {
+    fail(key, "expected an integer, got " + scalar_or_kind(n));
+    return fallback.value_or(lo);
+  }
+  if (v < lo || v > hi) {
+    fail(key, "must be in [" + std::to_string(lo) + ", " + std::to_string(hi) + "] (got " +
+                  n.Scalar() + ")");
+    return std::clamp(v, lo, hi);
+  }
+  return v;
+}
+
+bool Reader::boolean(std::string_view key, std::optional<bool> fallback) {
+  YAML::Node n = value(key, !fallback);
+  if (!n) return fallback.value_or(false);
+  bool v = false;
+  if (!n.IsScalar() || !YAML::convert<bool>::decode(n, v)) {
+    fail(key, "expected true or false, got " + scalar_or_kind(n));
+    return fallback.value_or(false);
+  }
+  return v;
+}
+
+std::string Reader::text(std::string_view key, std::optional<std::string> fallback) {
+  YAML::Node n = value(key, !fallback);
+  if (!n) return fallback.value_or("");
+  if (!n.IsScalar()) {
+    fail(key, "expected a string, got " + scalar_or_kind(n));
+    return fallback.value_or("");
+  }
+  return n.Scalar();
+}
+
+std::vector<double> Reader::numbers(std::string_view key, Range range, std::size_t min_size,
+                                    std::size_t max_size,
+                                    std::optional<std::vector<double>> fallback) {
+  YAML::Node n = value(key, !fallback);
+  if (!n) return fallback.value_or(std::vector<double>{});
+  if (!n.IsSequence()) {
+    fail(key, "expected a list of numbers, got " + scalar_or_kind(n));
+    return fallback.value_or(std::vector<double>{});
+  }
+  if (n.size() < min_size || n.size() > max_size) {
+    fail(key, "expected " + std::to_string(min_size) + ".." + std::to_string(max_size) +
+                  " numbers, got " + std::to_string(n.size()));
+  }
+  std::vector<double> out;
+  for (std::size_t i = 0; i < n.size(); ++i) {
+    double v = 0.0;
+    const std::string element = std::string(key) + "[" + std::to_string(i) + "]";
+    if (!n[i].IsScalar() || !YAML::convert<double>::decode(n[i], v)) {
+      ctx_->errors.push_back({mark_text(file_, n[i].Mark()), key_path(element),
+                              "expected a number, got " + scalar_or_kind(n[i])});
+    } else if (!range.contains(v)) {
+      ctx_->errors.push_back({mark_text(file_, n[i].Mark()), key_path(element),
+                              "must be " + range.describe() + " (got " + n[i].Scalar() + ")"});
+    }
+    out.push_back(v);
+  }
+  return out;
+}
+
+int Reader::choice_index(std::string_view key, const std::vector<std::string_view>& names,
+                         int fallback_index) {
+  YAML::Node n = value(key, fallback_index < 0);
+  if (!n) return fallback_index;
+  const std::string got = n.IsScalar() ? n.Scalar() : "";
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    if (names[i] == got) return static_cast<int>(i);
+  }
+  std::string list;
+  for (const auto& name : names) list += (list.empty() ? "" : ", ") + std::string(name);
+  fail(key, "expected one of {" + list + "}, got " + scalar_or_kind(n));
+  return fallback_index;
+}
+
+Reader Reader::child(std::string_view key) {
+  YAML::Node n = value(key, true);
+  if (n && !n.IsMap()) fail(key, "expected a map, got " + scalar_or_kind(n));
+  return Reader(n && n.IsMap() ? n : YAML::Node(YAML::NodeType::Map), file_, key_path(key),
+                ctx_);
+}
+
+std::optional<Reader> Reader::optional_child(std::string_view key) {
+  if (!has(key)) {
+    declared_.emplace_back(key);
+    return std::nullopt;
+  }
+  return child(key);
+}
+
+std::vector<Reader> Reader::list(std::string_view key, std::size_t min_size,
+                                 std::size_t max_size) {
+  YAML::Node n = value(key, min_size > 0);
+  std::vector<Reader> out;
+  if (!n) return out;
+  if (!n.IsSequence()) {
+    fail(key, "expected a list, got " + scalar_or_kind(n));
+    return out;
+  }
+  if (n.size() < min_size || n.size() > max_size) {
+    fail(key, "expected " + std::to_string(min_size) + ".." + std::to_string(max_size) +
+                  " entries, got " + std::to_string(n.size()));
+  }
+  for (std::size_t i = 0; i < n.size() && i < max_size; ++i) {
+    const std::string element = key_path(key) + "[" + std::to_string(i) + "]";
+    if (!n[i].IsMap()) {
+      ctx_->errors.push_back(
+          {mark_text(file_, n[i].Mark()), element, "expected a map, got " + scalar_or_kind(n[i])});
+    }
+    out.emplace_back(n[i].IsMap() ? n[i] : YAML::Node(YAML::NodeType::Map), file_, element, ctx_);
+  }
+  return out;
+}
+
+Reader Reader::child_or_file(std::string_view key) {
+  if (!has(key) || !node_[std::string(key)].IsScalar()) return child(key);
+  const std::string name = text(key);
+  const auto base = std::filesystem::path(file_).parent_path();
+  const std::string target = (base / name).string();
+  try {
+    YAML::Node loaded = YAML::LoadFile(target);
+    if (!loaded.IsMap()) fail(key, "file " + target + " does not hold a YAML map");
+    return Reader(loaded.IsMap() ? loaded : YAML::Node(YAML::NodeType::Map), target,
+                  key_path(key), ctx_);
+  } catch (const YAML::BadFile&) {
+    fail(key, "cannot open file " + target);
+  } catch (const YAML::Exception& e) {
+    ctx_->errors.push_back({mark_text(target, e.mark), key_path(key), e.msg});
+  }
+  return Reader(YAML::Node(YAML::NodeType::Map), target, key_path(key), ctx_);
+}
+
+void Reader::done() {
+  if (!node_.IsMap()) return;
+  for (const auto& entry : node_) {
+    const std::string key = entry.first.Scalar();
+    if (std::find(declared_.begin(), declared_.end(), key) == declared_.end()) {
+      ctx_->errors.push_back({mark_text(file_, entry.first.Mark()), key_path(key),
+                              "unknown key" + (path_.empty() ? "" : " in " + path_)});
+    }
+  }
+}
+
+namespace {
+
+// Applies one "--set a.b.c=value" to the tree, creating maps on the way as needed. The value is
+// parsed as YAML so numbers, booleans and lists keep their types.
+void apply_override(YAML::Node root, const std::string& assignment, LoadContext& ctx) {
+  const auto eq = assignment.find('=');
+  const std::string origin = "--set " + assignment;
+  if (eq == std::string::npos || eq == 0) {
+    ctx.errors.push_back({origin, assignment, "expected key.path=value"});
+    return;
+  }
+  const std::string path = assignment.substr(0, eq);
+  const auto parts = split_path(path);
+  YAML::Node value;
+  try {
+    value = YAML::Load(assignment.substr(eq + 1));
+  } catch (const YAML::Exception& e) {
+    ctx.errors.push_back({origin, path, "value is not valid YAML: " + e.msg});
+    return;
+  }
+  YAML::Node cur = root;
+  for (std::size_t i = 0; i + 1 < parts.size(); ++i) {
+    YAML::Node next;
+    if (cur.IsSequence() && is_index(parts[i])) {
+      const auto index = std::stoul(parts[i]);
+      if (index >= cur.size()) {
+        ctx.errors.push_back({origin, path, "list index " + parts[i] + " is out of range"});
+        return;
+      }
+      next.reset(cur[index]);
+    } else if (cur.IsMap() || cur.IsNull()) {
+      if (!cur[parts[i]].IsDefined() || cur[parts[i]].IsNull()) cur[parts[i]] = YAML::Node(YAML::NodeType::Map);
+      next.reset(cur[parts[i]]);
+    } else {
+      ctx.errors.push_back({origin, path, "'" + parts[i] + "' is not a map or a list"});
+      return;
+    }
+    cur.reset(next);
+  }
+  if (cur.IsSequence() && is_index(parts.back())) {
+    const auto index = std::stoul(parts.back());
+    if (index >= cur.size()) {
+      ctx.errors.push_back({origin, path, "list index " + parts.back() + " is out of range"});
+      return;
+    }
+    cur[index] = value;
+  } else if (cur.IsMap()) {
+    cur[parts.back()] = value;
+  } else {
+    ctx.errors.push_back({origin, path, "cannot set a key below a scalar"});
+    return;
+  }
+  ctx.overrides.emplace_back(normalise_path(path), origin);
+}
+
+Document finish_load(std::function<YAML::Node()> parse, const std::string& name,
+                     const std::vector<std::string>& overrides) {
+  Document doc{std::make_shared<LoadContext>(), std::nullopt};
+  YAML::Node root;
+  try {
+    root = parse();
+  } catch (const YAML::BadFile&) {
+    doc.context->errors.push_back({name, "", "cannot open file"});
+    return doc;
+  } catch (const YAML::Exception& e) {
+    doc.context->errors.push_back({mark_text(name, e.mark), "", "YAML syntax error: " + e.msg});
+    return doc;
+  }
+  if (!root.IsMap()) {
+    doc.context->errors.push_back({name, "", "the top level must be a map"});
+    return doc;
+  }
+  for (const auto& o : overrides) apply_override(root, o, *doc.context);
+  doc.root.emplace(root, name, "", doc.context);
+  return doc;
+}
+
+}  // namespace
+
+Document load(const std::string& file, const std::vector<std::string>& overrides) {
+  return finish_load([&] { return YAML::LoadFile(file); }, file, overrides);
+}
+
+Document load_text(const std::string& text, const std::string& name,
+                   const std::vector<std::string>& overrides) {
+  return finish_load([&] { return YAML::Load(text); }, name, overrides);
+}
+
+std::string report(const LoadContext& ctx) {
+  std::string out;
+  for (const auto& e : ctx.errors) out += e.str() + "\n";
+  return out;
+}
+
+}  // namespace rig::config

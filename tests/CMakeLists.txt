@@ -1,0 +1,34 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# rig_test(<name> <folder> DEPS ...) builds tests/<folder>/*.cpp into test_<name>, one ctest
+# entry per TEST (gtest_discover_tests). Tests run from the source tree so that they can read
+# config/ and tests/data/.
+function(rig_test name folder)
+  cmake_parse_arguments(ARG "" "" "DEPS" ${ARGN})
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/*.cpp)
+  if(NOT sources)
+    return()
+  endif()
+  add_executable(test_${name} ${sources})
+  target_include_directories(test_${name} PRIVATE ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR}
+                                                  ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(test_${name} PRIVATE ${ARG_DEPS} GTest::gtest_main GTest::gmock
+                                             rig_warnings)
+  target_compile_definitions(test_${name} PRIVATE RIG_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                                                  RIG_BINARY_DIR="${PROJECT_BINARY_DIR}")
+  gtest_discover_tests(test_${name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+                       DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${name})
+endfunction()
+
+rig_test(config unit/config DEPS rig_config)
+rig_test(reference unit/reference DEPS rig_reference)
+rig_test(estimate unit/estimate DEPS rig_estimate)
+rig_test(control unit/control DEPS rig_control)
+rig_test(telemetry unit/telemetry DEPS rig_telemetry)
+rig_test(safety unit/safety DEPS rig_safety)
+rig_test(rt unit/rt DEPS rig::core)
+if(RIG_HAL_SIM)
+  rig_test(sim unit/sim DEPS rig::hal_sim rig::core)
+  rig_test(integration integration DEPS rig_app rig::hal_sim rig::core)
+endif()
