@@ -19,7 +19,7 @@ rig_module(config DEPS yaml-cpp)
 rig_module(scaling DEPS rig_config)
 rig_module(reference DEPS rig_config)
 rig_module(estimate DEPS rig_config)
-rig_module(control DEPS rig_config Eigen3::Eigen)
+rig_module(control DEPS rig_config rig_reference Eigen3::Eigen)
 rig_module(telemetry DEPS rig_config Threads::Threads)
 rig_module(safety DEPS rig_config)
 rig_module(rt DEPS rig_config rig_reference rig_estimate rig_control rig_telemetry rig_safety

@@ -22,6 +22,7 @@ function(rig_test name folder)
 endfunction()
 
 rig_test(config unit/config DEPS rig_config)
+rig_test(scaling unit/scaling DEPS rig_scaling)
 rig_test(reference unit/reference DEPS rig_reference)
 rig_test(estimate unit/estimate DEPS rig_estimate)
 rig_test(control unit/control DEPS rig_control)
