@@ -58,7 +58,8 @@ class Reader {
   bool boolean(std::string_view key, std::optional<bool> fallback = {});
   std::string text(std::string_view key, std::optional<std::string> fallback = {});
   std::vector<double> numbers(std::string_view key, Range range, std::size_t min_size,
-                              std::size_t max_size, std::optional<std::vector<double>> fallback = {});
+                              std::size_t max_size,
+                              std::optional<std::vector<double>> fallback = {});
 
   // One of a fixed set of names, mapped to a value (an enum, usually).
   template <class T>
@@ -103,7 +104,7 @@ class Reader {
   }
   int choice_index(std::string_view key, const std::vector<std::string_view>& names,
                    int fallback_index);
-  YAML::Node value(std::string_view key, bool required);
+  std::optional<YAML::Node> value(std::string_view key, bool required);
   std::string key_path(std::string_view key) const;
   std::string where(std::string_view key) const;
   void fail(std::string_view key, std::string message);
@@ -127,6 +128,11 @@ Document load(const std::string& file, const std::vector<std::string>& overrides
 // Same, from text (tests, and the embedded default configuration).
 Document load_text(const std::string& text, const std::string& name,
                    const std::vector<std::string>& overrides);
+
+// Files compiled into the binary (the embedded default configuration and the plant files it
+// names). A document loaded with load_text under a name "<embedded>/x.yaml" resolves the file
+// references of child_or_file against this table first.
+void register_embedded_file(const std::string& name, std::string text);
 
 // Every error of a load, one per line, for printing.
 std::string report(const LoadContext& ctx);

@@ -47,7 +47,7 @@ struct ChannelSample {
   double supply_Pa = 0.0;
   double return_Pa = 0.0;
   double far_end_position_m = 0.0;
-  double far_end_velocity_mps = 0.0;  // estimate
+  double far_end_velocity_mps = 0.0;        // estimate
   std::array<Fault, kSignalCount> fault{};  // all Fault::none = every signal valid
 
   [[nodiscard]] bool valid(Signal s) const noexcept {
@@ -59,8 +59,8 @@ struct ChannelSample {
 };
 
 struct Sample {
-  double t_s = 0.0;          // time since the loop started (virtual or CLOCK_MONOTONIC)
-  std::uint64_t cycle = 0;   // cycle counter, 0 on the first cycle
+  double t_s = 0.0;         // time since the loop started (virtual or CLOCK_MONOTONIC)
+  std::uint64_t cycle = 0;  // cycle counter, 0 on the first cycle
   std::array<ChannelSample, kMaxChannels> ch{};
 };
 

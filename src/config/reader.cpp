@@ -3,13 +3,16 @@
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <map>
 #include <sstream>
 
 #include "rig/config.hpp"
 
 namespace rig::config {
 
-std::string Error::str() const { return where + ": " + key + ": " + message; }
+std::string Error::str() const {
+  return where + ": " + key + ": " + message;
+}
 
 bool Range::contains(double v) const noexcept {
   if (!std::isfinite(v)) return false;
@@ -78,7 +81,10 @@ bool is_index(const std::string& s) {
 
 Reader::Reader(YAML::Node node, std::string file, std::string path,
                std::shared_ptr<LoadContext> ctx)
-    : node_(std::move(node)), file_(std::move(file)), path_(std::move(path)), ctx_(std::move(ctx)) {}
+    : node_(std::move(node)),
+      file_(std::move(file)),
+      path_(std::move(path)),
+      ctx_(std::move(ctx)) {}
 
 std::string Reader::key_path(std::string_view key) const {
   if (path_.empty()) return std::string(key);
@@ -91,34 +97,41 @@ std::string Reader::where(std::string_view key) const {
   for (const auto& [path, origin] : ctx_->overrides) {
     if (dotted == path || dotted.starts_with(path + ".")) return origin;
   }
-  YAML::Node n = node_.IsMap() ? node_[std::string(key)] : YAML::Node();
-  return mark_text(file_, n.IsDefined() ? n.Mark() : node_.Mark());
+  const YAML::Node& map = node_;
+  const YAML::Node n = map.IsMap() ? map[std::string(key)] : YAML::Node();
+  return mark_text(file_, map.IsMap() && n.IsDefined() ? n.Mark() : node_.Mark());
 }
 
 void Reader::fail(std::string_view key, std::string message) {
   ctx_->errors.push_back({where(key), key_path(key), std::move(message)});
 }
 
-void Reader::error(std::string_view key, std::string message) { fail(key, std::move(message)); }
+void Reader::error(std::string_view key, std::string message) {
+  fail(key, std::move(message));
+}
 
-YAML::Node Reader::value(std::string_view key, bool required) {
+std::optional<YAML::Node> Reader::value(std::string_view key, bool required) {
   declared_.emplace_back(key);
-  if (!node_.IsMap()) return YAML::Node();
-  YAML::Node n = node_[std::string(key)];
-  if (!n.IsDefined() || n.IsNull()) {
+  const YAML::Node& map = node_;  // const access: a missing key must not be inserted
+  YAML::Node n = map.IsMap() ? map[std::string(key)] : YAML::Node();
+  if (!map.IsMap() || !n.IsDefined() || n.IsNull()) {
     if (required) fail(key, "required key is missing");
-    return YAML::Node();
+    return std::nullopt;
   }
   return n;
 }
 
 bool Reader::has(std::string_view key) const {
-  return node_.IsMap() && node_[std::string(key)].IsDefined() && !node_[std::string(key)].IsNull();
+  const YAML::Node& map = node_;
+  if (!map.IsMap()) return false;
+  const YAML::Node n = map[std::string(key)];
+  return n.IsDefined() && !n.IsNull();
 }
 
 double Reader::number(std::string_view key, Range range, std::optional<double> fallback) {
-  YAML::Node n = value(key, !fallback);
-  if (!n) return fallback.value_or(0.0);
+  const auto found = value(key, !fallback);
+  if (!found) return fallback.value_or(0.0);
+  const YAML::Node& n = *found;
   double v = 0.0;
   if (!n.IsScalar() || !YAML::convert<double>::decode(n, v)) {
     fail(key, "expected a number, got " + scalar_or_kind(n));
@@ -136,8 +149,9 @@ double Reader::number(std::string_view key, Range range, std::optional<double> f
 
 std::int64_t Reader::integer(std::string_view key, std::int64_t lo, std::int64_t hi,
                              std::optional<std::int64_t> fallback) {
-  YAML::Node n = value(key, !fallback);
-  if (!n) return fallback.value_or(lo);
+  const auto found = value(key, !fallback);
+  if (!found) return fallback.value_or(lo);
+  const YAML::Node& n = *found;
   std::int64_t v = 0;
   if (!n.IsScalar() || !YAML::convert<std::int64_t>::decode(n, v)) {
     fail(key, "expected an integer, got " + scalar_or_kind(n));
@@ -152,8 +166,9 @@ std::int64_t Reader::integer(std::string_view key, std::int64_t lo, std::int64_t
 }
 
 bool Reader::boolean(std::string_view key, std::optional<bool> fallback) {
-  YAML::Node n = value(key, !fallback);
-  if (!n) return fallback.value_or(false);
+  const auto found = value(key, !fallback);
+  if (!found) return fallback.value_or(false);
+  const YAML::Node& n = *found;
   bool v = false;
   if (!n.IsScalar() || !YAML::convert<bool>::decode(n, v)) {
     fail(key, "expected true or false, got " + scalar_or_kind(n));
@@ -163,8 +178,9 @@ bool Reader::boolean(std::string_view key, std::optional<bool> fallback) {
 }
 
 std::string Reader::text(std::string_view key, std::optional<std::string> fallback) {
-  YAML::Node n = value(key, !fallback);
-  if (!n) return fallback.value_or("");
+  const auto found = value(key, !fallback);
+  if (!found) return fallback.value_or("");
+  const YAML::Node& n = *found;
   if (!n.IsScalar()) {
     fail(key, "expected a string, got " + scalar_or_kind(n));
     return fallback.value_or("");
@@ -175,8 +191,9 @@ std::string Reader::text(std::string_view key, std::optional<std::string> fallba
 std::vector<double> Reader::numbers(std::string_view key, Range range, std::size_t min_size,
                                     std::size_t max_size,
                                     std::optional<std::vector<double>> fallback) {
-  YAML::Node n = value(key, !fallback);
-  if (!n) return fallback.value_or(std::vector<double>{});
+  const auto found = value(key, !fallback);
+  if (!found) return fallback.value_or(std::vector<double>{});
+  const YAML::Node& n = *found;
   if (!n.IsSequence()) {
     fail(key, "expected a list of numbers, got " + scalar_or_kind(n));
     return fallback.value_or(std::vector<double>{});
@@ -203,8 +220,9 @@ std::vector<double> Reader::numbers(std::string_view key, Range range, std::size
 
 int Reader::choice_index(std::string_view key, const std::vector<std::string_view>& names,
                          int fallback_index) {
-  YAML::Node n = value(key, fallback_index < 0);
-  if (!n) return fallback_index;
+  const auto found = value(key, fallback_index < 0);
+  if (!found) return fallback_index;
+  const YAML::Node& n = *found;
   const std::string got = n.IsScalar() ? n.Scalar() : "";
   for (std::size_t i = 0; i < names.size(); ++i) {
     if (names[i] == got) return static_cast<int>(i);
@@ -216,10 +234,9 @@ int Reader::choice_index(std::string_view key, const std::vector<std::string_vie
 }
 
 Reader Reader::child(std::string_view key) {
-  YAML::Node n = value(key, true);
-  if (n && !n.IsMap()) fail(key, "expected a map, got " + scalar_or_kind(n));
-  return Reader(n && n.IsMap() ? n : YAML::Node(YAML::NodeType::Map), file_, key_path(key),
-                ctx_);
+  const auto n = value(key, true);
+  if (n && !n->IsMap()) fail(key, "expected a map, got " + scalar_or_kind(*n));
+  return Reader(n && n->IsMap() ? *n : YAML::Node(YAML::NodeType::Map), file_, key_path(key), ctx_);
 }
 
 std::optional<Reader> Reader::optional_child(std::string_view key) {
@@ -230,11 +247,11 @@ std::optional<Reader> Reader::optional_child(std::string_view key) {
   return child(key);
 }
 
-std::vector<Reader> Reader::list(std::string_view key, std::size_t min_size,
-                                 std::size_t max_size) {
-  YAML::Node n = value(key, min_size > 0);
+std::vector<Reader> Reader::list(std::string_view key, std::size_t min_size, std::size_t max_size) {
+  const auto found = value(key, min_size > 0);
   std::vector<Reader> out;
-  if (!n) return out;
+  if (!found) return out;
+  const YAML::Node& n = *found;
   if (!n.IsSequence()) {
     fail(key, "expected a list, got " + scalar_or_kind(n));
     return out;
@@ -254,16 +271,30 @@ std::vector<Reader> Reader::list(std::string_view key, std::size_t min_size,
   return out;
 }
 
+namespace {
+std::map<std::string, std::string>& embedded_files() {
+  static std::map<std::string, std::string> files;
+  return files;
+}
+}  // namespace
+
+void register_embedded_file(const std::string& name, std::string text) {
+  embedded_files()[name] = std::move(text);
+}
+
 Reader Reader::child_or_file(std::string_view key) {
-  if (!has(key) || !node_[std::string(key)].IsScalar()) return child(key);
+  const YAML::Node& map = node_;
+  if (!has(key) || !map[std::string(key)].IsScalar()) return child(key);
   const std::string name = text(key);
   const auto base = std::filesystem::path(file_).parent_path();
-  const std::string target = (base / name).string();
+  const std::string target = (base / name).lexically_normal().string();
   try {
-    YAML::Node loaded = YAML::LoadFile(target);
+    const auto embedded = embedded_files().find(target);
+    YAML::Node loaded =
+        embedded != embedded_files().end() ? YAML::Load(embedded->second) : YAML::LoadFile(target);
     if (!loaded.IsMap()) fail(key, "file " + target + " does not hold a YAML map");
-    return Reader(loaded.IsMap() ? loaded : YAML::Node(YAML::NodeType::Map), target,
-                  key_path(key), ctx_);
+    return Reader(loaded.IsMap() ? loaded : YAML::Node(YAML::NodeType::Map), target, key_path(key),
+                  ctx_);
   } catch (const YAML::BadFile&) {
     fail(key, "cannot open file " + target);
   } catch (const YAML::Exception& e) {
@@ -314,7 +345,8 @@ void apply_override(YAML::Node root, const std::string& assignment, LoadContext&
       }
       next.reset(cur[index]);
     } else if (cur.IsMap() || cur.IsNull()) {
-      if (!cur[parts[i]].IsDefined() || cur[parts[i]].IsNull()) cur[parts[i]] = YAML::Node(YAML::NodeType::Map);
+      if (!cur[parts[i]].IsDefined() || cur[parts[i]].IsNull())
+        cur[parts[i]] = YAML::Node(YAML::NodeType::Map);
       next.reset(cur[parts[i]]);
     } else {
       ctx.errors.push_back({origin, path, "'" + parts[i] + "' is not a map or a list"});

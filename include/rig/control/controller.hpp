@@ -13,10 +13,10 @@
 namespace rig::control {
 
 struct StepInput {
-  const ChannelSample& y;        // measured (and estimated) signals of this channel
-  const ChannelReference& r;     // desired trajectory of the controlled variable + far-end motion
-  double t_s;                    // loop time
-  double dt_s;                   // nominal period (the step size the discrete laws use)
+  const ChannelSample& y;     // measured (and estimated) signals of this channel
+  const ChannelReference& r;  // desired trajectory of the controlled variable + far-end motion
+  double t_s;                 // loop time
+  double dt_s;                // nominal period (the step size the discrete laws use)
 };
 
 // Up to this many named internal signals per controller go into telemetry.

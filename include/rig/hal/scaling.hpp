@@ -46,7 +46,8 @@ std::uint32_t volts_to_counts(double volts, const Converter& dac) noexcept;
 double counts_to_volts(std::uint32_t counts, const Converter& c) noexcept;
 
 // Non-RT. Reads an input's scaling from YAML, e.g.
-//   {kind: current_loop, shunt_ohm: 500, lo: 0, hi: 50000}   or   {kind: linear, gain: 1, offset: 0}
+//   {kind: current_loop, shunt_ohm: 500, lo: 0, hi: 50000}   or   {kind: linear, gain: 1, offset:
+//   0}
 InputScaling read_input_scaling(config::Reader& r);
 Converter read_converter(config::Reader& r, const Converter& fallback);
 

@@ -1,0 +1,45 @@
+# rigd's default job: a 3000 N, 1 Hz sine force test on the simulated load simulator of paper 000
+# (Zang et al., Symmetry 2021, Table 1) for 10 s of virtual time. No hardware, no root needed.
+#   rigd run --config config/sim.yaml
+rig: paper 000 force-loading system, 3000 N 1 Hz sine, PID
+
+loop:
+  period_s: 0.001          # 1 kHz, as in papers 000, 003, 004
+  priority: 80             # SCHED_FIFO priority (real clock only)
+  cpu: -1                  # -1: no pinning
+  realtime: ignore         # enforce on the rig PC; ignore in CI and for unprivileged users
+  overrun: {policy: skip, max_consecutive: 10}
+
+run:
+  duration_s: 10
+  fade_s: 0.5              # reference faded smoothly to zero after the test
+  clock: virtual           # virtual: lock-stepped sim, as fast as the CPU allows
+  out_dir: runs/latest
+
+telemetry:
+  ring_records: 16384
+  decimation: 1
+
+metrics:
+  window: {last_periods: 5}   # paper 001 style: the last N reference periods
+
+channels:
+  - name: force
+    controlled: force
+    valve_limit_V: 10
+    velocity_filter: {cutoff_Hz: 30, damping: 1.0}
+    reference: {type: sine, amplitude: 3000, frequency_Hz: 1, soft_start: true}
+    controller:
+      type: pid
+      kp: 0.0005
+      ki: 0.005
+      kd: 0.0
+    limits:
+      force_N: {lower: -12000, upper: 12000}
+
+hal:
+  backend: sim
+  sim:
+    seed: 1
+    channels:
+      - plant: rigs/paper000.yaml

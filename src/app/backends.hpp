@@ -1,0 +1,21 @@
+#pragma once
+// The HAL backends this build knows, by their YAML `hal.backend` name. The core never includes
+// a backend header; this file is the one place that does.
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "rig/config.hpp"
+#include "rig/hal/backend.hpp"
+
+namespace rig::app {
+
+// Reads the `hal` map ({backend: NAME, NAME: {...}}) and builds the backend for `channels`
+// actuator channels. Errors go to r's context; returns nullptr on error.
+std::unique_ptr<hal::Backend> make_backend(config::Reader& hal, std::size_t channels,
+                                           double period_s);
+
+std::vector<std::string> backend_names();
+
+}  // namespace rig::app

@@ -1,0 +1,102 @@
+#include "app/cli.hpp"
+
+#include <charconv>
+#include <iostream>
+
+#include "app/check_config.hpp"
+#include "app/exit_codes.hpp"
+#include "app/run_command.hpp"
+
+namespace rig::app {
+
+std::string usage() {
+  return R"(rigd — real-time controller daemon for electro-hydraulic test rigs
+
+usage:
+  rigd run [--config FILE] [--duration S] [--clock virtual|real] [--set key.path=value]...
+           [--out DIR] [--quiet]
+      Runs the configured test once: arm, follow the reference for the duration, fade the
+      reference to zero, drive outputs safe, write DIR/telemetry.csv and DIR/metrics.json and
+      print a summary. Without --config, the embedded default (config/sim.yaml: a 3000 N, 1 Hz
+      sine force test on the simulated rig of paper 000).
+  rigd check-config FILE...
+      Validates files and prints every error (file:line:column: key: message).
+  rigd --help
+
+exit codes: 0 ok, 1 usage, 2 configuration error, 3 fault during the run, 4 HAL error,
+            5 real-time set-up refused (realtime: enforce), 6 telemetry/metrics write error
+)";
+}
+
+std::optional<std::string> parse_run_options(const std::vector<std::string>& args,
+                                             RunOptions& out) {
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    const std::string& a = args[i];
+    const auto next = [&]() -> std::optional<std::string> {
+      if (i + 1 >= args.size()) return std::nullopt;
+      return args[++i];
+    };
+    if (a == "--quiet" || a == "-q") {
+      out.quiet = true;
+      continue;
+    }
+    if (a != "--config" && a != "--duration" && a != "--clock" && a != "--set" && a != "--out") {
+      return "unknown option '" + a + "'";
+    }
+    const auto value = next();
+    if (!value) return "option " + a + " needs a value";
+    if (a == "--config") {
+      out.config = *value;
+    } else if (a == "--duration") {
+      double d = 0.0;
+      const auto* end = value->data() + value->size();
+      const auto [p, ec] = std::from_chars(value->data(), end, d);
+      if (ec != std::errc() || p != end || !(d > 0.0)) {
+        return "--duration needs a positive number of seconds, got '" + *value + "'";
+      }
+      out.duration_s = d;
+    } else if (a == "--clock") {
+      if (*value != "virtual" && *value != "real") {
+        return "--clock must be virtual or real, got '" + *value + "'";
+      }
+      out.clock = *value;
+    } else if (a == "--set") {
+      if (value->find('=') == std::string::npos) {
+        return "--set needs key.path=value, got '" + *value + "'";
+      }
+      out.overrides.push_back(*value);
+    } else {
+      out.out_dir = *value;
+    }
+  }
+  return std::nullopt;
+}
+
+int main_entry(int argc, char** argv) {
+  std::vector<std::string> args(argv + 1, argv + argc);
+  if (args.empty() || args[0] == "--help" || args[0] == "-h" || args[0] == "help") {
+    std::cout << usage();
+    return args.empty() ? kExitUsage : kExitOk;
+  }
+  const std::string command = args[0];
+  args.erase(args.begin());
+  if (command == "run") {
+    RunOptions options;
+    if (const auto err = parse_run_options(args, options)) {
+      std::cerr << "rigd run: " << *err << "\n\n" << usage();
+      return kExitUsage;
+    }
+    return run_command(options);
+  }
+  if (command == "check-config" || command == "--check-config") {
+    if (args.empty()) {
+      std::cerr << "rigd check-config: name at least one FILE\n";
+      return kExitUsage;
+    }
+    return check_config_command(args);
+  }
+  std::cerr << "rigd: unknown command '" << command << "'\n\n" << usage();
+  return kExitUsage;
+}
+
+}  // namespace rig::app

@@ -1,0 +1,108 @@
+#include "app/rig_setup.hpp"
+
+#include "app/backends.hpp"
+#include "app/embedded_config.hpp"
+#include "rig/control/factory.hpp"
+#include "rig/reference.hpp"
+
+namespace rig::app {
+
+namespace {
+
+using config::Range;
+
+rt::Channel read_channel(config::Reader& r, std::size_t index, const rt::LoopConfig& loop) {
+  rt::Channel c;
+  c.name = r.text("name", "ch" + std::to_string(index));
+  c.controlled = r.choice<ControlledVariable>(
+      "controlled",
+      {{"force", ControlledVariable::force}, {"position", ControlledVariable::position}},
+      ControlledVariable::force);
+  c.valve_limit_V = r.number("valve_limit_V", Range::open_closed(0.0, 10.0), 10.0);
+  if (auto f = r.optional_child("velocity_filter")) {
+    c.velocity_filter = estimate::read_filter_config(*f);
+  }
+  {
+    auto ref = r.child("reference");
+    c.reference = reference::make(ref);
+  }
+  if (auto far = r.optional_child("far_end")) c.far_end = reference::make(*far);
+  {
+    const control::ChannelContext context{c.controlled, loop.period_s, c.valve_limit_V};
+    auto ctl = r.child("controller");
+    c.controller = control::make(ctl, context);
+  }
+  if (auto lim = r.optional_child("limits")) c.limits = safety::read_channel_limits(*lim);
+  r.done();
+  return c;
+}
+
+rt::RunPlan read_run(config::Reader& r, RigSetup& setup) {
+  rt::RunPlan plan;
+  plan.duration_s = r.number("duration_s", Range::positive(), 10.0);
+  plan.fade_s = r.number("fade_s", Range::non_negative(), 0.5);
+  plan.post_fault_s = r.number("post_fault_s", Range::non_negative(), 0.1);
+  setup.clock = r.choice<ClockKind>(
+      "clock", {{"virtual", ClockKind::virtual_time}, {"real", ClockKind::real_time}},
+      ClockKind::virtual_time);
+  setup.out_dir = r.text("out_dir", "runs/latest");
+  r.done();
+  return plan;
+}
+
+void read_root(config::Reader& root, RigSetup& setup) {
+  setup.description = root.text("rig", "");
+  {
+    auto loop = root.optional_child("loop");
+    if (loop) {
+      setup.loop = rt::read_loop_config(*loop);
+    }
+  }
+  if (auto run = root.optional_child("run")) {
+    setup.plan = read_run(*run, setup);
+  }
+  setup.plan.period_s = setup.loop.period_s;
+  if (auto t = root.optional_child("telemetry"))
+    setup.telemetry = telemetry::read_telemetry_config(*t);
+  if (auto m = root.optional_child("metrics")) setup.metrics = telemetry::read_metrics_config(*m);
+
+  auto channels = root.list("channels", 1, kMaxChannels);
+  for (std::size_t i = 0; i < channels.size(); ++i) {
+    setup.channels.push_back(read_channel(channels[i], i, setup.loop));
+  }
+  for (std::size_t i = 0; i < setup.channels.size(); ++i) {
+    for (std::size_t j = 0; j < i; ++j) {
+      if (setup.channels[i].name == setup.channels[j].name) {
+        channels[i].error("name", "duplicate channel name '" + setup.channels[i].name + "'");
+      }
+    }
+  }
+  {
+    auto hal = root.child("hal");
+    setup.backend = make_backend(hal, setup.channels.size(), setup.loop.period_s);
+  }
+  root.done();
+}
+
+RigSetup finish(config::Document doc, std::string source) {
+  RigSetup setup;
+  setup.source = std::move(source);
+  if (doc.root) read_root(*doc.root, setup);
+  setup.errors = doc.context->errors;
+  return setup;
+}
+
+}  // namespace
+
+RigSetup load_rig(const std::string& file, const std::vector<std::string>& overrides) {
+  return finish(config::load(file, overrides), file);
+}
+
+RigSetup load_embedded_default(const std::vector<std::string>& overrides) {
+  register_embedded_files();
+  return finish(
+      config::load_text(std::string(embedded_default_text()), kEmbeddedDefaultName, overrides),
+      kEmbeddedDefaultName);
+}
+
+}  // namespace rig::app

@@ -1,0 +1,44 @@
+#pragma once
+// The whole rig file, read and validated in one pass: loop, HAL backend, channels (controller,
+// reference, far-end motion, limits), run plan, telemetry and metrics. Every error of the file
+// is collected (file:line:column and key) before anything starts; a setup with errors is never
+// run.
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "rig/config.hpp"
+#include "rig/hal/backend.hpp"
+#include "rt/channel.hpp"
+#include "rt/cycle.hpp"
+#include "rt/loop.hpp"
+#include "telemetry/telemetry_config.hpp"
+#include "telemetry/window.hpp"
+
+namespace rig::app {
+
+enum class ClockKind : unsigned char { virtual_time, real_time };
+
+struct RigSetup {
+  std::string source;       // the file (or "<embedded>/sim.yaml")
+  std::string description;  // `rig:` free text
+  rt::LoopConfig loop;
+  rt::RunPlan plan;
+  ClockKind clock = ClockKind::virtual_time;
+  std::string out_dir = "runs/latest";
+  telemetry::TelemetryConfig telemetry;
+  telemetry::MetricsConfig metrics;
+  std::vector<rt::Channel> channels;
+  std::unique_ptr<hal::Backend> backend;
+  std::vector<config::Error> errors;  // empty = valid
+
+  [[nodiscard]] bool ok() const noexcept { return errors.empty(); }
+};
+
+// Loads and validates; `overrides` are `--set key.path=value` strings.
+RigSetup load_rig(const std::string& file, const std::vector<std::string>& overrides);
+// The configuration compiled into rigd (config/sim.yaml and the plant it names).
+RigSetup load_embedded_default(const std::vector<std::string>& overrides);
+
+}  // namespace rig::app

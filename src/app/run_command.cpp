@@ -1,0 +1,62 @@
+#include "app/run_command.hpp"
+
+#include <unistd.h>
+
+#include <csignal>
+#include <cstdio>
+#include <iostream>
+
+#include "app/exit_codes.hpp"
+#include "app/run.hpp"
+#include "app/summary.hpp"
+
+namespace rig::app {
+
+namespace {
+
+std::atomic<bool> g_abort{false};
+extern "C" void on_signal(int) {
+  g_abort.store(true);
+}
+
+}  // namespace
+
+std::vector<std::string> overrides_of(const RunOptions& options) {
+  std::vector<std::string> sets = options.overrides;
+  if (options.duration_s) sets.push_back("run.duration_s=" + std::to_string(*options.duration_s));
+  if (options.clock) sets.push_back("run.clock=" + *options.clock);
+  if (options.out_dir) sets.push_back("run.out_dir=" + *options.out_dir);
+  return sets;
+}
+
+int run_command(const RunOptions& options) {
+  const auto sets = overrides_of(options);
+  RigSetup setup = options.config ? load_rig(*options.config, sets) : load_embedded_default(sets);
+  if (!setup.ok()) {
+    for (const auto& e : setup.errors) std::cerr << e.str() << "\n";
+    std::cerr << "rigd run: " << setup.errors.size() << " configuration error"
+              << (setup.errors.size() == 1 ? "" : "s") << "; nothing was started\n";
+    return kExitConfig;
+  }
+
+  std::signal(SIGINT, on_signal);
+  std::signal(SIGTERM, on_signal);
+  const bool status_line = !options.quiet && isatty(STDERR_FILENO) != 0;
+  const ProgressFn progress = [&](double t, double total) {
+    if (!status_line) return;
+    std::fprintf(stderr, "\r  running %-24s t = %6.2f / %.2f s  [%3.0f%%]", setup.source.c_str(), t,
+                 total, total > 0 ? 100.0 * t / total : 0.0);
+    std::fflush(stderr);
+  };
+  const RunResult result = run_rig(setup, progress, &g_abort);
+  if (status_line) std::fprintf(stderr, "\r%*s\r", 80, "");
+  std::signal(SIGINT, SIG_DFL);
+  std::signal(SIGTERM, SIG_DFL);
+
+  for (const auto& w : result.warnings) std::cerr << "warning: " << w << "\n";
+  if (!result.error.empty()) std::cerr << "rigd run: " << result.error << "\n";
+  if (!result.channels.empty()) std::cout << summary_text(result, setup);
+  return result.exit_code;
+}
+
+}  // namespace rig::app

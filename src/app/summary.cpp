@@ -1,0 +1,65 @@
+#include "app/summary.hpp"
+
+#include <cstdio>
+
+#include "telemetry/columns.hpp"
+
+namespace rig::app {
+
+namespace {
+
+std::string format(const char* fmt, auto... args) {
+  char buf[256];
+  std::snprintf(buf, sizeof buf, fmt, args...);
+  return buf;
+}
+
+std::string histogram_line(const char* name, const telemetry::Histogram& h) {
+  return format("  %-11s p50 %8.1f   p99 %8.1f   p99.9 %8.1f   max %8.1f\n", name,
+                h.percentile(50.0), h.percentile(99.0), h.percentile(99.9), h.max());
+}
+
+}  // namespace
+
+std::string summary_text(const RunResult& r, const RigSetup& setup) {
+  std::string s;
+  s += "rigd run: " + setup.source;
+  if (!setup.description.empty()) s += " (" + setup.description + ")";
+  s += format("\n  backend %s, %s clock, period %.3f ms, test %.2f s + fade %.2f s\n\n",
+              std::string(setup.backend->name()).c_str(),
+              setup.clock == ClockKind::virtual_time ? "virtual" : "real",
+              setup.loop.period_s * 1e3, setup.plan.duration_s, setup.plan.fade_s);
+  s += format("  %-10s %-10s %12s %12s %12s %12s   %s\n", "channel", "controller", "PE", "RMSE",
+              "mean|e|", "std|e|", "window");
+  for (const auto& c : r.channels) {
+    const char* unit = telemetry::unit_of(c.controlled);
+    s += format("  %-10s %-10s %10.4g %-1s %10.4g %-1s %10.4g %-1s %10.4g %-1s   %.2f..%.2f s%s\n",
+                c.name.c_str(), c.controller.c_str(), c.metrics.pe, unit, c.metrics.rmse, unit,
+                c.metrics.mean_abs, unit, c.metrics.std_abs, unit, c.window.start_s,
+                std::min(c.window.end_s, r.duration_s),
+                c.window.whole_run_fallback ? " (whole run)" : "");
+  }
+  s += format(
+      "\nloop: %llu cycles, %llu overruns, %llu skipped ticks, %llu records written, "
+      "%llu dropped\n",
+      static_cast<unsigned long long>(r.stats.cycles),
+      static_cast<unsigned long long>(r.stats.overruns),
+      static_cast<unsigned long long>(r.stats.skipped_ticks),
+      static_cast<unsigned long long>(r.records_written),
+      static_cast<unsigned long long>(r.dropped_records));
+  s += histogram_line("latency_us", r.stats.latency_us);
+  s += histogram_line("compute_us", r.stats.compute_us);
+  if (r.trip.code == safety::FaultCode::none) {
+    s += "faults: none; outputs safe\n";
+  } else {
+    const auto& t = r.trip;
+    s += format("FAULT at t = %.4f s: %s (channel %s, value %.6g, limit %.6g); outputs safe\n",
+                t.t_s, std::string(safety::describe(t.code)).c_str(),
+                t.channel < r.channels.size() ? r.channels[t.channel].name.c_str() : "?", t.value,
+                t.limit);
+  }
+  s += "telemetry: " + r.telemetry_csv.string() + "\nmetrics:   " + r.metrics_json.string() + "\n";
+  return s;
+}
+
+}  // namespace rig::app

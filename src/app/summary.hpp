@@ -1,0 +1,12 @@
+#pragma once
+#include <string>
+
+#include "app/rig_setup.hpp"
+#include "app/run.hpp"
+
+namespace rig::app {
+
+// The human summary of a run: metrics table, loop statistics, faults, where the files went.
+std::string summary_text(const RunResult& result, const RigSetup& setup);
+
+}  // namespace rig::app
