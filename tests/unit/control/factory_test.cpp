@@ -1,0 +1,125 @@
+// The controller registry: YAML `type` -> controller, with file:line:column errors.
+
+#include "rig/control/factory.hpp"
+
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "unit/control/loop_fixture.hpp"
+
+namespace rig::control {
+namespace {
+
+struct Built {
+  config::Document doc;
+  std::unique_ptr<Controller> controller;
+  [[nodiscard]] std::string errors() const { return config::report(*doc.context); }
+};
+
+Built build(const std::string& yaml, ChannelContext channel = {}) {
+  Built b{config::load_text(yaml, "test.yaml", {}), nullptr};
+  if (!b.doc.root) return b;
+  config::Reader controller = b.doc.root->child("controller");
+  b.controller = make(controller, channel);
+  return b;
+}
+
+TEST(ControllerFactory, ListsEveryRegisteredType) {
+  EXPECT_EQ(types(), (std::vector<std::string>{"pid", "open_loop"}));
+}
+
+TEST(ControllerFactory, BuildsPidFromItsYamlGains) {
+  const Built b = build(
+      "controller:\n"
+      "  type: pid\n"
+      "  kp: 0.002\n"
+      "  ki: 0.02\n"
+      "  output_limit_V: 5\n");
+  ASSERT_NE(b.controller, nullptr) << b.errors();
+  EXPECT_EQ(b.controller->type(), "pid");
+  testing::Loop loop;
+  loop.y.force_N = 0.0;
+  b.controller->reset(loop.y);
+  loop.r.target.value = 1000.0;
+  ASSERT_EQ(loop.step(*b.controller), StepStatus::ok);
+  EXPECT_NEAR(loop.out.valve_V, 0.002 * 1000.0 + 0.02 * 1000.0 * 1e-3, 1e-12);
+  loop.r.target.value = 1e6;  // saturates at the configured 5 V, not the channel's 10 V
+  ASSERT_EQ(loop.step(*b.controller), StepStatus::ok);
+  EXPECT_EQ(loop.out.valve_V, 5.0);
+}
+
+TEST(ControllerFactory, RejectsUnknownTypeNamingTheChoicesAndPosition) {
+  const Built b = build(
+      "controller:\n"
+      "  type: pdi\n"
+      "  kp: 1\n");
+  EXPECT_EQ(b.controller, nullptr);
+  ASSERT_EQ(b.doc.context->errors.size(), 1U) << b.errors();
+  const config::Error& e = b.doc.context->errors.front();
+  EXPECT_EQ(e.where, "test.yaml:2:9");
+  EXPECT_EQ(e.key, "controller.type");
+  EXPECT_NE(e.message.find("expected one of {pid, open_loop}"), std::string::npos) << e.message;
+}
+
+TEST(ControllerFactory, RejectsMissingType) {
+  const Built b = build("controller:\n  kp: 1\n");
+  EXPECT_EQ(b.controller, nullptr);
+  EXPECT_FALSE(b.doc.context->errors.empty());
+}
+
+TEST(ControllerFactory, RejectsNegativeGainAtItsPosition) {
+  const Built b = build(
+      "controller:\n"
+      "  type: pid\n"
+      "  kp: 0.001\n"
+      "  ki: -0.5\n");
+  EXPECT_EQ(b.controller, nullptr);
+  ASSERT_EQ(b.doc.context->errors.size(), 1U) << b.errors();
+  EXPECT_EQ(b.doc.context->errors.front().where, "test.yaml:4:7");
+  EXPECT_EQ(b.doc.context->errors.front().key, "controller.ki");
+}
+
+TEST(ControllerFactory, RejectsUnknownPidKey) {
+  const Built b = build(
+      "controller:\n"
+      "  type: pid\n"
+      "  kp: 0.001\n"
+      "  k_i: 0.5\n");
+  EXPECT_EQ(b.controller, nullptr);
+  ASSERT_EQ(b.doc.context->errors.size(), 1U) << b.errors();
+  EXPECT_EQ(b.doc.context->errors.front().where, "test.yaml:4:3");
+  EXPECT_NE(b.doc.context->errors.front().message.find("unknown key"), std::string::npos);
+}
+
+TEST(ControllerFactory, RejectsOutputLimitAboveTheChannelValveLimit) {
+  ChannelContext channel;
+  channel.valve_limit_V = 8.0;
+  const Built b = build("controller:\n  type: pid\n  output_limit_V: 9\n", channel);
+  EXPECT_EQ(b.controller, nullptr);
+  ASSERT_EQ(b.doc.context->errors.size(), 1U) << b.errors();
+  EXPECT_EQ(b.doc.context->errors.front().key, "controller.output_limit_V");
+}
+
+TEST(ControllerFactory, RejectsAntiWindupFasterThanOneSample) {
+  // Kt * T = 2000 / s * 1 ms = 2 > 1 would overshoot the back-calculation.
+  const Built b = build("controller:\n  type: pid\n  anti_windup_gain: 2000\n");
+  EXPECT_EQ(b.controller, nullptr);
+  EXPECT_EQ(b.doc.context->errors.size(), 1U) << b.errors();
+}
+
+TEST(ControllerFactory, ControlledVariableComesFromTheChannel) {
+  ChannelContext channel;
+  channel.controlled = ControlledVariable::position;
+  const Built b = build("controller:\n  type: pid\n  kp: 100\n", channel);
+  ASSERT_NE(b.controller, nullptr) << b.errors();
+  testing::Loop loop;
+  loop.y.force_N = 1e4;
+  b.controller->reset(loop.y);
+  loop.r.target.value = 0.01;  // m
+  ASSERT_EQ(loop.step(*b.controller), StepStatus::ok);
+  EXPECT_NEAR(loop.out.valve_V, 1.0, 1e-12);
+}
+
+}  // namespace
+}  // namespace rig::control
