@@ -40,7 +40,7 @@ if(RIG_BUILD_TESTS)
   add_subdirectory(tests)
 endif()
 if(RIG_BUILD_BENCHMARKS)
-  add_subdirectory(bench)
+  add_subdirectory(tests/bench)
 endif()
 
 install(DIRECTORY config/ DESTINATION ${CMAKE_INSTALL_SYSCONFDIR}/rigd/examples

@@ -33,3 +33,10 @@ if(RIG_HAL_SIM)
   rig_test(sim unit/sim DEPS rig::hal_sim rig::core)
   rig_test(integration integration DEPS rig_app rig::hal_sim rig::core)
 endif()
+
+# Every shipped full rig configuration must validate (plant files under config/rigs are read
+# through them).
+if(TARGET rigd)
+  file(GLOB shipped_configs CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/config/*.yaml)
+  add_test(NAME ShippedConfigs.AllValidate COMMAND rigd check-config ${shipped_configs})
+endif()
