@@ -1,0 +1,82 @@
+// ARCHITECTURE.md: no heap allocation on the RT path after start-up. The global operator new of
+// this test binary counts allocations made on the calling thread while counting is switched on;
+// thousands of full cycles (sim read, estimate, reference, interlocks, controller, write,
+// telemetry push) must not allocate once.
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <cstdlib>
+#include <new>
+
+#include "app/rig_setup.hpp"
+#include "rt/clock.hpp"
+#include "rt/cycle.hpp"
+#include "telemetry/columns.hpp"
+#include "telemetry/writer.hpp"
+
+namespace {
+thread_local bool t_counting = false;
+std::atomic<long> g_allocations{0};
+}  // namespace
+
+void* operator new(std::size_t n) {
+  if (t_counting) g_allocations.fetch_add(1, std::memory_order_relaxed);
+  if (void* p = std::malloc(n == 0 ? 1 : n)) return p;
+  throw std::bad_alloc();
+}
+void* operator new[](std::size_t n) { return operator new(n); }
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete[](void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
+
+namespace rig {
+namespace {
+
+long allocations_over_cycles(const std::vector<std::string>& overrides, int cycles) {
+  app::RigSetup setup = app::load_rig(RIG_SOURCE_DIR "/config/sim.yaml", overrides);
+  EXPECT_TRUE(setup.ok()) << (setup.errors.empty() ? "" : setup.errors.front().str());
+  if (!setup.ok()) return -1;
+  EXPECT_TRUE(setup.backend->open().ok);
+
+  std::vector<telemetry::ChannelLayout> layout;
+  for (const auto& c : setup.channels) layout.push_back({c.name, c.controlled, {}});
+  telemetry::Writer writer(telemetry::Columns(layout), 1 << 14, 1);
+  const auto csv = std::filesystem::temp_directory_path() / "rigd_alloc_test.csv";
+  EXPECT_TRUE(writer.start(csv, {}).ok);
+
+  rt::Cycle cycle(*setup.backend, setup.channels, &writer, setup.plan,
+                  {telemetry::Window{0.0, 1e9, false}});
+  cycle.arm(0.0);
+  // Warm-up: first-touch work (lazy statics, first cycle) is allowed before steady state.
+  for (int k = 0; k < 100; ++k) (void)cycle.step(k * 1e-3, k, rt::monotonic_ns(), 0.0);
+
+  g_allocations = 0;
+  t_counting = true;
+  for (int k = 100; k < 100 + cycles; ++k) {
+    (void)cycle.step(k * 1e-3, static_cast<std::uint64_t>(k), rt::monotonic_ns(), 0.0);
+  }
+  t_counting = false;
+  writer.stop();
+  EXPECT_EQ(writer.dropped(), 0u);
+  EXPECT_EQ(cycle.interlock().first_trip().code, safety::FaultCode::none);
+  std::filesystem::remove(csv);
+  return g_allocations.load();
+}
+
+TEST(RealTimePath, FullCycleAllocatesNothingInSteadyState) {
+  EXPECT_EQ(allocations_over_cycles({"run.duration_s=20"}, 10000), 0);
+}
+
+TEST(RealTimePath, CountingReallyCountsAllocations) {
+  // The probe itself must be able to fail: an allocation on this thread while counting shows up.
+  g_allocations = 0;
+  t_counting = true;
+  auto* p = new int(3);
+  t_counting = false;
+  delete p;
+  EXPECT_EQ(g_allocations.load(), 1);
+}
+
+}  // namespace
+}  // namespace rig
