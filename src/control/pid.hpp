@@ -3,6 +3,20 @@
 // it usable on a load simulator: reference and far-end velocity feed-forward, and load-pressure
 // (delta-P) stabilising feedback.
 //
+//   controller:
+//     type: pid
+//     kp: 5e-5                  # V/N (V/m for a position loop)
+//     ki: 1e-3                  # V/(N s)
+//     kd: 0                     # V/(N/s), on the measurement
+//     derivative_filter_Hz: 100 # (0, Nyquist]
+//     anti_windup_gain: 1000    # Kt, 1/s, Kt * period_s <= 1; 0 = off; default 1/period_s
+//     integrator_limit_V: 10    # default output_limit_V
+//     output_limit_V: 10        # default and maximum: the channel's valve limit
+//     kff: 0                    # V/(N/s) of the reference rate
+//     velocity_ff: 0            # V/(m/s) of the far-end velocity (paper 001 VPID, paper 003)
+//     delta_p_gain: 1e-6        # V/Pa of P_L = p_A - p_B, subtracted
+//     delta_p_highpass_Hz: 10   # 0 = static
+//
 // Units. The error is e = r.target.value - y, where y is force_N or position_m according to
 // ChannelContext::controlled, so kp is in V/N for a force loop and V/m for a position loop
 // ("unit" below means N or m); ki in V/(unit s), kd in V/(unit/s).
@@ -69,13 +83,16 @@
 //   (80 Hz). Below the mode F/u = K_v/s with K_v = K_q K_e/A_p = 7.9e5 N/(V s), so with a P term
 //   the crossover is omega_c = kp K_v. Gain margin of K/(s (s^2/w^2 + 2 z s/w + 1)) is 1 at
 //   K = 2 zeta omega_n, which with B_p as the only damping is B_p/m_p = 15 rad/s:
-//   kp < 1.9e-5 V/N without damping aids (omega_c < 2.4 Hz: sluggish). Valve leakage near null,
-//   friction and delta-P feedback raise the damping; with zeta ~ 0.3 (delta_p_gain ~ 2.5e-7 V/Pa,
-//   i.e. 2.5 V per 10 MPa, high-passed at ~10 Hz) kp < 3e-4 V/N. Start at kp = 1e-4 V/N
-//   (omega_c ~ 80 rad/s, ~6 dB margin), ki = kp * omega_c / 4 ~ 2e-3 V/(N s), kd = 0, and raise
-//   kp only while the telemetry shows no ringing near 80 Hz. (Paper 000's experimental PI uses
-//   Kp 0.0012, KI 0.03 on its own rig, whose force sensor stiffness is not given; on a 1e8 N/m
-//   specimen that kp is above the linear stability bound unless the rig damps far more.)
+//   kp < 1.9e-5 V/N without damping aids (omega_c < 15 rad/s: sluggish). An eigenvalue check of
+//   this linear model with a 1.5 ms loop delay (ZOH + one sample, Pade) and no valve dynamics
+//   agrees: kp_max ~ 2-3e-5 V/N at delta_p_gain 0; with delta_p_gain = 1e-6 V/Pa (10 V per
+//   10 MPa; K_c = 7e-11 m^3/(s Pa)) high-passed at 10 Hz, kp_max ~ 1-2e-4 V/N and the mode's
+//   damping at kp = 5e-5 rises from 0.01 to 0.08 (a stiff specimen limits what delta-P can do:
+//   P_L is mostly F/A_p there). Suggested start: without delta-P kp = 1e-5 V/N, ki = 2e-4
+//   V/(N s); with delta-P kp = 5e-5 V/N, ki = 1e-3 V/(N s), kd = 0, and raise kp only while the
+//   telemetry shows no ringing near 80 Hz. Paper 000's experimental PI (Kp 0.0012, KI 0.03) is
+//   unstable in this model on 1e8 N/m (poles at +277 +/- 501j); its force-sensor stiffness is not
+//   given, and read as V/kN (1.2e-6 V/N, 3e-5 V/(N s)) the same numbers are stable but slow.
 
 #include <array>
 #include <memory>

@@ -4,6 +4,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
+#include <numbers>
 #include <string>
 
 #include "unit/control/loop_fixture.hpp"
@@ -119,6 +122,31 @@ TEST(ControllerFactory, ControlledVariableComesFromTheChannel) {
   loop.r.target.value = 0.01;  // m
   ASSERT_EQ(loop.step(*b.controller), StepStatus::ok);
   EXPECT_NEAR(loop.out.valve_V, 1.0, 1e-12);
+}
+
+TEST(ControllerFactory, BuildsOpenLoopPlayingItsWaveformFromArmTime) {
+  const Built b = build(
+      "controller:\n"
+      "  type: open_loop\n"
+      "  output_limit_V: 1.5\n"
+      "  waveform: {type: sine, amplitude: 2, frequency_Hz: 1}\n");
+  ASSERT_NE(b.controller, nullptr) << b.errors();
+  EXPECT_EQ(b.controller->type(), "open_loop");
+  testing::Loop loop;
+  loop.t_s = 3.1;
+  b.controller->reset(loop.y);
+  for (int n = 0; n <= 250; ++n) {
+    ASSERT_EQ(loop.step(*b.controller), StepStatus::ok);
+    const double u = 2.0 * std::sin(2.0 * std::numbers::pi * n * loop.dt_s);
+    EXPECT_NEAR(testing::internal(*b.controller, "waveform_V"), u, 1e-9) << "step " << n;
+    EXPECT_NEAR(loop.out.valve_V, std::clamp(u, -1.5, 1.5), 1e-9) << "step " << n;
+  }
+}
+
+TEST(ControllerFactory, OpenLoopRequiresAWaveform) {
+  const Built b = build("controller:\n  type: open_loop\n");
+  EXPECT_EQ(b.controller, nullptr);
+  EXPECT_FALSE(b.doc.context->errors.empty());
 }
 
 }  // namespace
