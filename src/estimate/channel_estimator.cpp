@@ -33,13 +33,10 @@ void ChannelEstimator::update(ChannelSample& y) noexcept {
 
 FilterConfig read_filter_config(config::Reader& r) {
   FilterConfig cfg;
-  // Workaround: Reader::value() returns a defined null node for a missing key, so a fallback is
-  // reported as "expected a number, got nothing". has() + a required read is equivalent; back to
-  // r.number(key, range, fallback) once src/config/reader.cpp is fixed.
-  if (r.has("cutoff_Hz")) cfg.cutoff_Hz = r.number("cutoff_Hz", config::Range::positive());
+  cfg.cutoff_Hz = r.number("cutoff_Hz", config::Range::positive(), cfg.cutoff_Hz);
   // zeta above ~5 makes the filter a slow first-order lag; below 0.3 it rings. Both are legal
   // filters but almost surely typos for a velocity estimator.
-  if (r.has("damping")) cfg.damping = r.number("damping", config::Range::closed(0.3, 5.0));
+  cfg.damping = r.number("damping", config::Range::closed(0.3, 5.0), cfg.damping);
   r.done();
   return cfg;
 }

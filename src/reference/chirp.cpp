@@ -3,7 +3,6 @@
 #include <cmath>
 
 #include "reference/derivative_math.hpp"
-#include "reference/keys.hpp"
 #include "reference/shaped.hpp"
 
 namespace rig::reference {
@@ -46,9 +45,8 @@ std::unique_ptr<Trajectory> make_chirp(config::Reader& r) {
   const double f1 = r.number("f1_Hz", config::Range::positive());
   const double duration = r.number("duration_s", config::Range::positive());
   const Sweep sweep =
-      r.has("sweep") ? r.choice<Sweep>("sweep", {{"linear", Sweep::linear}, {"log", Sweep::log}})
-                     : Sweep::linear;
-  const double phase = detail::number_or(r, "phase_rad", config::Range::any(), 0.0);
+      r.choice<Sweep>("sweep", {{"linear", Sweep::linear}, {"log", Sweep::log}}, Sweep::linear);
+  const double phase = r.number("phase_rad", config::Range::any(), 0.0);
   const Shaping shaping = read_shaping(r);
   return std::make_unique<Shaped>(
       std::make_unique<Chirp>(amplitude, f0 > 0 ? f0 : 1.0, f1 > 0 ? f1 : 1.0,

@@ -9,7 +9,6 @@
 #include <utility>
 
 #include "reference/constant.hpp"
-#include "reference/keys.hpp"
 
 namespace rig::reference {
 
@@ -107,9 +106,9 @@ Derivatives CsvProfile::at(double t_s) const noexcept {
 std::unique_ptr<Trajectory> make_csv(config::Reader& r) {
   const std::string file = r.text("file");
   const std::string value_column = r.text("value_column");
-  const std::string time_column = detail::text_or(r, "time_column", "t_s");
-  const bool loop = detail::boolean_or(r, "loop", false);
-  const double start = detail::number_or(r, "start_s", config::Range::non_negative(), 0.0);
+  const std::string time_column = r.text("time_column", "t_s");
+  const bool loop = r.boolean("loop", false);
+  const double start = r.number("start_s", config::Range::non_negative(), 0.0);
   if (file.empty()) return std::make_unique<Constant>(0.0);
   const auto path = (std::filesystem::path(r.file()).parent_path() / file).string();
   std::string error;

@@ -9,7 +9,6 @@
 #include <utility>
 
 #include "reference/derivative_math.hpp"
-#include "reference/keys.hpp"
 #include "reference/shaped.hpp"
 
 namespace rig::reference {
@@ -85,7 +84,7 @@ std::unique_ptr<Trajectory> make_multisine(config::Reader& r) {
     s.amplitude = c.number("amplitude", config::Range::any());
     s.frequency_Hz = c.number("frequency_Hz", config::Range::positive());
     if (!(s.frequency_Hz > 0.0)) s.frequency_Hz = 1.0;
-    s.phase_rad = detail::number_or(c, "phase_rad", config::Range::any(), 0.0);
+    s.phase_rad = c.number("phase_rad", config::Range::any(), 0.0);
     c.done();
     components.push_back(s);
   }

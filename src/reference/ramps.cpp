@@ -5,8 +5,6 @@
 #include <limits>
 #include <utility>
 
-#include "reference/keys.hpp"
-
 namespace rig::reference {
 
 Ramps::Ramps(std::vector<double> t_s, std::vector<double> values, double blend_s)
@@ -72,7 +70,7 @@ std::unique_ptr<Trajectory> make_ramps(config::Reader& r) {
     t.push_back(ti);
     y.push_back(yi);
   }
-  double blend = detail::number_or(r, "blend_s", config::Range::non_negative(), 0.0);
+  double blend = r.number("blend_s", config::Range::non_negative(), 0.0);
   if (blend > shortest) {
     r.error("blend_s", "must not exceed the shortest segment (" + std::to_string(shortest) +
                            " s): corner blends would overlap");

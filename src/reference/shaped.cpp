@@ -4,7 +4,6 @@
 #include <utility>
 
 #include "reference/derivative_math.hpp"
-#include "reference/keys.hpp"
 
 namespace rig::reference {
 
@@ -20,9 +19,9 @@ Derivatives soft_start_envelope(double tau_s) noexcept {
 
 Shaping read_shaping(config::Reader& r) {
   Shaping s;
-  s.offset = detail::number_or(r, "offset", config::Range::any(), 0.0);
-  s.start_s = detail::number_or(r, "start_s", config::Range::non_negative(), 0.0);
-  s.soft_start = detail::boolean_or(r, "soft_start", false);
+  s.offset = r.number("offset", config::Range::any(), 0.0);
+  s.start_s = r.number("start_s", config::Range::non_negative(), 0.0);
+  s.soft_start = r.boolean("soft_start", false);
   return s;
 }
 

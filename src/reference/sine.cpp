@@ -3,7 +3,6 @@
 #include <numbers>
 
 #include "reference/derivative_math.hpp"
-#include "reference/keys.hpp"
 #include "reference/shaped.hpp"
 
 namespace rig::reference {
@@ -19,7 +18,7 @@ Derivatives Sine::at(double t_s) const noexcept {
 std::unique_ptr<Trajectory> make_sine(config::Reader& r) {
   const double amplitude = r.number("amplitude", config::Range::any());
   const double f = r.number("frequency_Hz", config::Range::positive());
-  const double phase = detail::number_or(r, "phase_rad", config::Range::any(), 0.0);
+  const double phase = r.number("phase_rad", config::Range::any(), 0.0);
   const Shaping shaping = read_shaping(r);
   return std::make_unique<Shaped>(std::make_unique<Sine>(amplitude, f > 0.0 ? f : 1.0, phase),
                                   shaping);

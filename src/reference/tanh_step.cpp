@@ -3,7 +3,6 @@
 #include <cmath>
 
 #include "reference/derivative_math.hpp"
-#include "reference/keys.hpp"
 
 namespace rig::reference {
 
@@ -34,7 +33,7 @@ std::unique_ptr<Trajectory> make_tanh_step(config::Reader& r) {
   const double amplitude = r.number("amplitude", config::Range::any());
   const double tau = r.number("tau_s", config::Range::positive());
   const double start = r.number("start_s", config::Range::non_negative());
-  const double offset = detail::number_or(r, "offset", config::Range::any(), 0.0);
+  const double offset = r.number("offset", config::Range::any(), 0.0);
   double end = 0.0;
   if (r.has("end_s")) {
     end = r.number("end_s", config::Range::non_negative());
