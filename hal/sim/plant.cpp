@@ -1,0 +1,155 @@
+#include "sim/plant.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace rig::sim {
+namespace {
+
+enum Index : std::size_t { kX, kV, kPa, kPb, kSpool, kSpoolRate };
+
+}  // namespace
+
+Plant::Plant(const PlantParams& params, const InitialState& initial) : params_(params) {
+  const auto& c = params_.cylinder;
+  d2_to_flow_ = (c.volume_a_m3 + c.volume_b_m3) / (4.0 * c.bulk_modulus_Pa);
+  reset(initial);
+}
+
+void Plant::reset(const InitialState& initial, double t_s) noexcept {
+  const auto& c = params_.cylinder;
+  t_ = t_s;
+  command_ = 0.0;
+  far_ = {t_s, initial.far_end_position_m, 0.0, 0.0};
+  state_ = {};
+  state_.position_m = initial.position_m;
+  state_.velocity_mps = initial.velocity_mps;
+  const double f0 = specimen_force(params_.mechanics.specimen, initial.position_m,
+                                   initial.velocity_mps, initial.far_end_position_m, 0.0);
+  const double sum = params_.supply_Pa + params_.return_Pa;
+  const double pa_bal = (f0 + c.area_b_m2 * sum) / (c.area_a_m2 + c.area_b_m2);
+  const double lo = c.cavitation_Pa;
+  const double hi = params_.supply_Pa;
+  state_.pressure_a_Pa =
+      std::isnan(initial.pressure_a_Pa) ? std::clamp(pa_bal, lo, hi) : initial.pressure_a_Pa;
+  state_.pressure_b_Pa =
+      std::isnan(initial.pressure_b_Pa) ? std::clamp(sum - pa_bal, lo, hi) : initial.pressure_b_Pa;
+}
+
+void Plant::set_spool_command(double u) noexcept {
+  command_ = std::isfinite(u) ? std::clamp(u, -1.0, 1.0) : 0.0;
+}
+
+void Plant::set_far_end(const Derivatives& far) noexcept {
+  far_ = {t_, far.value, far.d1, far.d2};
+}
+
+void Plant::set_disturbance(std::unique_ptr<Trajectory> d1_N, std::unique_ptr<Trajectory> d2_Paps) {
+  d1_ = std::move(d1_N);
+  d2_ = std::move(d2_Paps);
+}
+
+void Plant::set_disturbance_offset(double d1_N, double d2_Paps) noexcept {
+  d1_offset_ = d1_N;
+  d2_offset_ = d2_Paps;
+}
+
+double Plant::disturbance(const Trajectory* d, double offset, double t) const noexcept {
+  return offset + (d != nullptr ? d->at(t).value : 0.0);
+}
+
+double Plant::d1_N() const noexcept {
+  return disturbance(d1_.get(), d1_offset_, t_);
+}
+double Plant::d2_Paps() const noexcept {
+  return disturbance(d2_.get(), d2_offset_, t_);
+}
+
+double Plant::far_end_position_m() const noexcept {
+  const double tau = t_ - far_.t0;
+  return far_.x + far_.v * tau + 0.5 * far_.a * tau * tau;
+}
+
+double Plant::far_end_velocity_mps() const noexcept {
+  return far_.v + far_.a * (t_ - far_.t0);
+}
+
+double Plant::force_N() const noexcept {
+  return specimen_force(params_.mechanics.specimen, state_.position_m, state_.velocity_mps,
+                        far_end_position_m(), far_end_velocity_mps());
+}
+
+Plant::Vec Plant::derivative(double t, const Vec& s) const noexcept {
+  const auto& p = params_;
+  const auto& c = p.cylinder;
+  const auto& m = p.mechanics;
+  const double tau = t - far_.t0;
+  const double x_far = far_.x + far_.v * tau + 0.5 * far_.a * tau * tau;
+  const double v_far = far_.v + far_.a * tau;
+
+  const auto q = valve_flows(p.valve, s[kSpool], s[kPa], s[kPb], p.supply_Pa, p.return_Pa);
+  const double extra_flow = d2_to_flow_ * disturbance(d2_.get(), d2_offset_, t);
+  const auto dp = chamber_rates(c, s[kX], s[kV], s[kPa], s[kPb], q.into_a, q.out_of_b, extra_flow);
+
+  const double force =
+      c.area_a_m2 * s[kPa] - c.area_b_m2 * s[kPb] -
+      specimen_force(m.specimen, s[kX], s[kV], x_far, v_far) - friction_force(m.friction, s[kV]) +
+      end_stop_force(m, 0.5 * c.stroke_m, s[kX], s[kV]) + disturbance(d1_.get(), d1_offset_, t);
+
+  const double wn = 2.0 * M_PI * p.valve.bandwidth_Hz;
+  const double spool_acc =
+      wn * wn * (command_ - s[kSpool]) - 2.0 * p.valve.damping * wn * s[kSpoolRate];
+  return {s[kV], force / m.mass_kg, dp.dpa, dp.dpb, s[kSpoolRate], spool_acc};
+}
+
+// The spool stops on its end stops (rated stroke) and a chamber's pressure cannot fall below
+// the cavitation floor; chamber_rates() already holds a floored pressure, this removes the
+// overshoot within one step.
+void Plant::project(Vec& s) const noexcept {
+  if (s[kSpool] > 1.0 || s[kSpool] < -1.0) {
+    s[kSpool] = std::clamp(s[kSpool], -1.0, 1.0);
+    s[kSpoolRate] = 0.0;
+  }
+  s[kPa] = std::max(s[kPa], params_.cylinder.cavitation_Pa);
+  s[kPb] = std::max(s[kPb], params_.cylinder.cavitation_Pa);
+}
+
+void Plant::step(double h) noexcept {
+  Vec s{state_.position_m,    state_.velocity_mps, state_.pressure_a_Pa,
+        state_.pressure_b_Pa, state_.spool,        state_.spool_rate};
+  auto axpy = [](const Vec& a, double k, const Vec& b) {
+    Vec r;
+    for (std::size_t i = 0; i < r.size(); ++i) r[i] = a[i] + k * b[i];
+    return r;
+  };
+  const Vec k1 = derivative(t_, s);
+  const Vec k2 = derivative(t_ + 0.5 * h, axpy(s, 0.5 * h, k1));
+  const Vec k3 = derivative(t_ + 0.5 * h, axpy(s, 0.5 * h, k2));
+  const Vec k4 = derivative(t_ + h, axpy(s, h, k3));
+  for (std::size_t i = 0; i < s.size(); ++i)
+    s[i] += h / 6.0 * (k1[i] + 2.0 * (k2[i] + k3[i]) + k4[i]);
+  project(s);
+  state_ = {s[kX], s[kV], s[kPa], s[kPb], s[kSpool], s[kSpoolRate]};
+  t_ += h;
+}
+
+bool Plant::advance_to(double t_s, double max_step_s) noexcept {
+  const double span = t_s - t_;
+  if (!std::isfinite(span) || span < -1e-12 || !(max_step_s > 0.0)) return false;
+  if (span <= 0.0) return true;
+  // Equal substeps no longer than max_step_s; the tolerance keeps 1 ms / 25 us at 40 steps
+  // despite the rounding of t_s.
+  const double steps = std::ceil(span / max_step_s - 1e-9);
+  if (steps > 1.0e8) return false;  // a clock jump, not a cycle
+  const auto n = static_cast<long>(steps);
+  const double h = span / static_cast<double>(n);
+  const double t_end = t_s;
+  for (long i = 0; i < n; ++i) step(h);
+  t_ = t_end;
+  const auto& s = state_;
+  return std::isfinite(s.position_m) && std::isfinite(s.velocity_mps) &&
+         std::isfinite(s.pressure_a_Pa) && std::isfinite(s.pressure_b_Pa) &&
+         std::isfinite(s.spool) && std::isfinite(s.spool_rate);
+}
+
+}  // namespace rig::sim

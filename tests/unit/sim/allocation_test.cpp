@@ -1,0 +1,56 @@
+// read()/write() must not allocate: every operator new in this test binary is counted.
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <cstdlib>
+#include <new>
+
+#include "rig/config.hpp"
+#include "sim/sim_backend.hpp"
+
+namespace {
+std::atomic<long> g_allocations{0};
+}  // namespace
+
+void* operator new(std::size_t size) {
+  g_allocations.fetch_add(1, std::memory_order_relaxed);
+  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
+  throw std::bad_alloc();
+}
+void operator delete(void* p) noexcept {
+  std::free(p);
+}
+void operator delete(void* p, std::size_t) noexcept {
+  std::free(p);
+}
+
+namespace rig::sim {
+namespace {
+
+TEST(SimBackend, ReadAndWriteDoNotAllocate) {
+  auto doc = config::load_text(R"(
+channels:
+  - plant: config/rigs/paper000.yaml
+    disturbance: {d1: {type: sine, amplitude: 2000, frequency_Hz: 2}}
+    signals: {force: {noise: 2.0}}
+  - plant: config/rigs/paper003.yaml
+)",
+                               "test.yaml", {});
+  auto backend = make_backend(*doc.root, 2, 1.0e-3);
+  ASSERT_TRUE(doc.context->errors.empty()) << config::report(*doc.context);
+  Sample sample;
+  CommandSet cmd;
+  const long before = g_allocations.load();
+  for (int k = 0; k < 2000; ++k) {
+    sample.t_s = 1.0e-3 * k;
+    ASSERT_EQ(backend->read(sample), StepStatus::ok);
+    cmd.ch[0].valve_V = 0.001 * sample.ch[0].force_N;
+    cmd.ch[1].valve_V = 1.0;
+    ASSERT_EQ(backend->write(cmd), StepStatus::ok);
+  }
+  backend->safe();
+  EXPECT_EQ(g_allocations.load() - before, 0);
+}
+
+}  // namespace
+}  // namespace rig::sim
