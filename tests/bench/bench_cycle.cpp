@@ -1,0 +1,59 @@
+// One full cycle (sim read with the plant integrated over 1 ms, estimate, reference, interlocks,
+// controller, shaping, write, telemetry push) on the default rig, per controller. The telemetry
+// writer thread drains the ring to /dev/null-like temp storage meanwhile, as in a real run.
+#include <benchmark/benchmark.h>
+
+#include <filesystem>
+
+#include "app/rig_setup.hpp"
+#include "rt/clock.hpp"
+#include "rt/cycle.hpp"
+#include "telemetry/columns.hpp"
+#include "telemetry/writer.hpp"
+
+namespace {
+
+void run_cycles(benchmark::State& state, const std::vector<std::string>& overrides) {
+  auto sets = overrides;
+  sets.push_back("run.duration_s=100000");
+  rig::app::RigSetup setup = rig::app::load_rig(RIG_SOURCE_DIR "/config/sim.yaml", sets);
+  if (!setup.ok()) {
+    state.SkipWithError(setup.errors.front().str().c_str());
+    return;
+  }
+  (void)setup.backend->open();
+  std::vector<rig::telemetry::ChannelLayout> layout;
+  for (const auto& c : setup.channels) layout.push_back({c.name, c.controlled, {}});
+  rig::telemetry::Writer writer(rig::telemetry::Columns(layout), 1 << 16, 1);
+  const auto csv = std::filesystem::temp_directory_path() / "rigd_bench_cycle.csv";
+  (void)writer.start(csv, {});
+  rig::rt::Cycle cycle(*setup.backend, setup.channels, &writer, setup.plan,
+                       {rig::telemetry::Window{}});
+  cycle.arm(0.0);
+  std::uint64_t k = 0;
+  for (auto _ : state) {
+    const auto phase = cycle.step(static_cast<double>(k) * 1e-3, k, rig::rt::monotonic_ns(), 0.0);
+    benchmark::DoNotOptimize(phase);
+    ++k;
+  }
+  writer.stop();
+  std::filesystem::remove(csv);
+  state.counters["dropped"] = static_cast<double>(writer.dropped());
+  state.counters["faulted"] = cycle.interlock().faulted() ? 1.0 : 0.0;
+}
+
+void BM_FullCycle_Pid(benchmark::State& state) {
+  run_cycles(state, {});
+}
+void BM_FullCycle_OpenLoop(benchmark::State& state) {
+  run_cycles(state,
+             {"channels.0.controller={type: open_loop, waveform: {type: sine, "
+              "amplitude: 0.5, frequency_Hz: 1}}",
+              "channels.0.limits.force_N.lower=-1e9", "channels.0.limits.force_N.upper=1e9"});
+}
+
+}  // namespace
+
+BENCHMARK(BM_FullCycle_Pid)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_FullCycle_OpenLoop)->Unit(benchmark::kMicrosecond);
+BENCHMARK_MAIN();
