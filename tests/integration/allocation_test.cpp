@@ -85,9 +85,10 @@ TEST(RealTimePath, CountingReallyCountsAllocations) {
   // The probe itself must be able to fail: an allocation on this thread while counting shows up.
   g_allocations = 0;
   t_counting = true;
-  auto* p = new int(3);
+  void* p = ::operator new(64);  // a direct call: the compiler may not elide it
+  asm volatile("" : : "r"(p) : "memory");
   t_counting = false;
-  delete p;
+  ::operator delete(p);
   EXPECT_EQ(g_allocations.load(), 1);
 }
 
