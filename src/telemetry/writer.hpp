@@ -16,6 +16,7 @@
 // stop() are therefore all written (call stop() after the RT loop has pushed its last record --
 // after a fault too, so the file holds everything up to the fault). Records that find the ring
 // full are not written and are counted in dropped(); pushes after stop() count as dropped too.
+// Records pushed before start() wait in the ring and are written once the thread runs.
 
 #include <atomic>
 #include <cstddef>

@@ -8,7 +8,6 @@
 #include <filesystem>
 #include <fstream>
 #include <limits>
-#include <regex>
 #include <sstream>
 #include <string>
 
@@ -83,13 +82,15 @@ TEST(MetricsJson, NonFiniteNumbersBecomeNull) {
   RunReport r = sample_report();
   r.window.end_s = std::numeric_limits<double>::infinity();
   const std::string text = to_json(r);
-  EXPECT_FALSE(std::regex_search(text, std::regex(R"(:\s*-?(nan|inf))")));
+  for (const char* bad : {": nan", ": -nan", ": inf", ": -inf"}) {
+    EXPECT_EQ(text.find(bad), std::string::npos) << bad;
+  }
   const auto j = parse(text);
   EXPECT_TRUE(j["channels"][1]["pe"].IsNull());
   EXPECT_TRUE(j["channels"][1]["rmse"].IsNull());
   EXPECT_TRUE(j["compute_us"]["p99"].IsNull());
   EXPECT_TRUE(j["window"]["end_s"].IsNull());
-  EXPECT_TRUE(std::regex_search(text, std::regex(R"("mean": null)")));
+  EXPECT_NE(text.find(R"("mean": null)"), std::string::npos);
 }
 
 TEST(MetricsJson, StringsAreEscaped) {
