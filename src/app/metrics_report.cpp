@@ -1,88 +1,45 @@
 #include "app/metrics_report.hpp"
 
-#include <fstream>
+#include <cstdio>
 
 #include "telemetry/columns.hpp"
-#include "telemetry/json_writer.hpp"
 
 namespace rig::app {
 
-namespace {
-
-void histogram_fields(telemetry::JsonWriter& j, const telemetry::Histogram& h) {
-  j.begin_object()
-      .field("p50", h.percentile(50.0))
-      .field("p99", h.percentile(99.0))
-      .field("p99_9", h.percentile(99.9))
-      .field("max", h.max())
-      .field("mean", h.mean())
-      .end_object();
-}
-
-void metric_fields(telemetry::JsonWriter& j, const ChannelResult& c) {
-  j.field("pe", c.metrics.pe)
-      .field("rmse", c.metrics.rmse)
-      .field("mean_abs", c.metrics.mean_abs)
-      .field("std_abs", c.metrics.std_abs)
-      .field("unit", telemetry::unit_of(c.controlled))
-      .field("samples", c.metrics.samples);
-  j.key("window")
-      .begin_object()
-      .field("start_s", c.window.start_s)
-      .field("end_s", c.window.end_s)
-      .field("whole_run_fallback", c.window.whole_run_fallback)
-      .end_object();
-}
-
-}  // namespace
-
-std::string metrics_json(const RunResult& r, const RigSetup& setup) {
-  telemetry::JsonWriter j;
-  j.begin_object();
-  j.field("config", setup.source);
-  j.field("controller", r.channels.empty() ? std::string_view("") : r.channels.front().controller);
-  j.field("duration_s", r.duration_s);
-  j.field("cycles", r.stats.cycles);
-  j.field("period_s", setup.loop.period_s);
-  j.field("clock", setup.clock == ClockKind::virtual_time ? "virtual" : "real");
-  j.field("overruns", r.stats.overruns);
-  j.field("skipped_ticks", r.stats.skipped_ticks);
-  j.field("dropped_records", r.dropped_records);
-  j.field("records_written", r.records_written);
-  if (!r.channels.empty()) metric_fields(j, r.channels.front());
-  j.key("latency_us");
-  histogram_fields(j, r.stats.latency_us);
-  j.key("compute_us");
-  histogram_fields(j, r.stats.compute_us);
-  j.key("channels").begin_array();
+telemetry::RunReport make_report(const RunResult& r, const RigSetup& setup) {
+  telemetry::RunReport report;
+  report.controller = r.channels.empty() ? "" : r.channels.front().controller;
+  report.rig = setup.description;
+  report.duration_s = r.duration_s;
+  report.cycles = r.stats.cycles;
+  report.overruns = r.stats.overruns;
+  report.dropped_records = r.dropped_records;
+  if (!r.channels.empty()) report.window = r.channels.front().window;
+  report.latency_us = telemetry::summarize(r.stats.latency_us);
+  report.compute_us = telemetry::summarize(r.stats.compute_us);
   for (const auto& c : r.channels) {
-    j.begin_object().field("name", c.name).field("controller", c.controller);
-    metric_fields(j, c);
-    j.end_object();
+    report.channels.push_back({c.name, c.controller, telemetry::unit_of(c.controlled), c.metrics});
   }
-  j.end_array();
-  j.key("faults").begin_array();
   if (r.trip.code != safety::FaultCode::none) {
     const auto& t = r.trip;
-    j.begin_object()
-        .field("t_s", t.t_s)
-        .field("code", static_cast<std::uint64_t>(t.code))
-        .field("message", safety::describe(t.code))
-        .field("channel", r.channels.size() > t.channel ? r.channels[t.channel].name : "")
-        .field("value", t.value)
-        .field("limit", t.limit)
-        .end_object();
+    char detail[160];
+    std::snprintf(detail, sizeof detail, " (channel %s, value %.6g, limit %.6g)",
+                  t.channel < r.channels.size() ? r.channels[t.channel].name.c_str() : "?", t.value,
+                  t.limit);
+    report.faults.push_back({t.t_s, std::string(safety::code_name(t.code)),
+                             std::string(safety::describe(t.code)) + detail});
   }
-  j.end_array();
-  j.end_object();
-  return j.str();
+  report.info = {{"config", setup.source},
+                 {"backend", std::string(setup.backend->name())},
+                 {"clock", setup.clock == ClockKind::virtual_time ? "virtual" : "real"},
+                 {"period_s", std::to_string(setup.loop.period_s)},
+                 {"skipped_ticks", std::to_string(r.stats.skipped_ticks)},
+                 {"records_written", std::to_string(r.records_written)}};
+  return report;
 }
 
 SetupResult write_metrics_json(const RunResult& result, const RigSetup& setup) {
-  std::ofstream f(result.metrics_json);
-  f << metrics_json(result, setup) << "\n";
-  if (!f) return SetupResult::failure("cannot write " + result.metrics_json.string());
-  return SetupResult::success();
+  return telemetry::write_json(result.metrics_json, make_report(result, setup));
 }
 
 }  // namespace rig::app

@@ -1,14 +1,13 @@
 #pragma once
-// metrics.json of a run: the performance indexes of every channel (the first channel's also at
-// the top level, for the one-channel tests the papers report), loop statistics and faults.
+// metrics.json of a run (format: telemetry/metrics_json.hpp), from the run's result.
 
 #include "app/rig_setup.hpp"
 #include "app/run.hpp"
-#include "rig/status.hpp"
+#include "telemetry/metrics_json.hpp"
 
 namespace rig::app {
 
-std::string metrics_json(const RunResult& result, const RigSetup& setup);
+telemetry::RunReport make_report(const RunResult& result, const RigSetup& setup);
 SetupResult write_metrics_json(const RunResult& result, const RigSetup& setup);
 
 }  // namespace rig::app

@@ -28,6 +28,32 @@ std::string_view describe(FaultCode code) noexcept {
   return "unknown";
 }
 
+std::string_view code_name(FaultCode code) noexcept {
+  switch (code) {
+    case FaultCode::none:
+      return "none";
+    case FaultCode::force_limit:
+      return "force_limit";
+    case FaultCode::position_limit:
+      return "position_limit";
+    case FaultCode::invalid_feedback:
+      return "invalid_feedback";
+    case FaultCode::non_finite_command:
+      return "non_finite_command";
+    case FaultCode::controller_error:
+      return "controller_error";
+    case FaultCode::overruns:
+      return "overruns";
+    case FaultCode::hal_read:
+      return "hal_read";
+    case FaultCode::hal_write:
+      return "hal_write";
+    case FaultCode::operator_abort:
+      return "operator_abort";
+  }
+  return "unknown";
+}
+
 void Interlock::check_limits(std::uint8_t channel, const ChannelSample& y,
                              const ChannelLimits& limits, double t_s) noexcept {
   const auto check = [&](FaultCode code, double value, const Limit& limit) {

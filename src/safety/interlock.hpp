@@ -28,7 +28,9 @@ enum class FaultCode : std::uint8_t {
   operator_abort,
 };
 
+// A sentence for people ("force limit") and the identifier for files ("force_limit").
 [[nodiscard]] std::string_view describe(FaultCode code) noexcept;
+[[nodiscard]] std::string_view code_name(FaultCode code) noexcept;
 
 struct Limit {
   double lower = -std::numeric_limits<double>::infinity();
