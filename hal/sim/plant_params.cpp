@@ -54,6 +54,7 @@ PlantParams read_plant(config::Reader& r) {
   mechanics.done();
   r.done();
   auto& m = p.mechanics;
+  if (!(m.mass_kg > 0.0)) m.mass_kg = 1.0;  // already reported; keeps the derived values finite
   // Default end stops: ten times the stiffest spring already acting (so a stop is clearly a
   // stop) with damping ratio 0.5 against the moving mass.
   if (m.end_stop_N_per_m <= 0.0) m.end_stop_N_per_m = 10.0 * total_stiffness(p);

@@ -61,7 +61,9 @@ TEST(Integrator, HalvingTheStepChangesAClosedLoopForceByUnderHalfAPercent) {
   EXPECT_LT(max_diff / 3000.0, 0.005) << "h = " << h << ", max diff " << max_diff << " N";
   // The loop really tracked the sine (the test would be empty on a dead plant).
   EXPECT_GT(peak, 2000.0);
-  RecordProperty("max_relative_difference", std::to_string(max_diff / 3000.0));
+  std::ostringstream rel;
+  rel << max_diff / 3000.0;
+  RecordProperty("max_relative_difference", rel.str());
 }
 
 }  // namespace
