@@ -29,11 +29,18 @@ channels:
     valve_limit_V: 10
     velocity_filter: {cutoff_Hz: 30, damping: 1.0}
     reference: {type: sine, amplitude: 3000, frequency_Hz: 1, soft_start: true}
+    # Paper 000's PI (Kp = 0.0012 V/N) plus command feed-forward, as a commercial servo-hydraulic
+    # controller is tuned. The feed-forward inverts the rig's force-rate gain: the valve gives
+    # ~6.0e-5 m^3/s per volt against a 1.6 MPa load (38 L/min rated at 70 bar, loaded drop
+    # (8 - 0.1 - 1.6)/2 MPa per land), and the 5e5 N/m specimen (config/rigs/paper000.yaml)
+    # turns piston flow into force rate at k_f / A_p = 2.66e8 N/m^3, so dF/dt = 1.6e4 N/s per
+    # volt and kff = 1 / 1.6e4 = 6e-5 V/(N/s). The PI then only corrects the residue.
     controller:
       type: pid
-      kp: 0.0005
-      ki: 0.005
+      kp: 0.0012               # V/N
+      ki: 0.03                 # V/(N s)
       kd: 0.0
+      kff: 6.0e-5              # V/(N/s) of reference rate
     limits:
       force_N: {lower: -12000, upper: 12000}
 
