@@ -128,6 +128,11 @@ bool Reader::has(std::string_view key) const {
   return n.IsDefined() && !n.IsNull();
 }
 
+bool Reader::is_map(std::string_view key) const {
+  const YAML::Node& map = node_;
+  return map.IsMap() && map[std::string(key)].IsMap();
+}
+
 double Reader::number(std::string_view key, Range range, std::optional<double> fallback) {
   const auto found = value(key, !fallback);
   if (!found) return fallback.value_or(0.0);

@@ -6,19 +6,6 @@
 namespace rig::telemetry {
 namespace {
 
-// config::Reader has no "is this key a map?" query, and `window` may be the scalar `all` or a
-// map. Probing with text() on a copy of the reader records an error when the value is a map; the
-// probe's errors are removed again so that only the real read below reports anything.
-bool is_scalar(config::Reader& r, std::string_view key) {
-  auto& errors = r.context()->errors;
-  const std::size_t before = errors.size();
-  config::Reader probe = r;
-  (void)probe.text(key, "");
-  const bool scalar = errors.size() == before;
-  errors.resize(before);
-  return scalar;
-}
-
 WindowConfig read_window_map(config::Reader w) {
   WindowConfig c;
   const bool periods = w.has("last_periods");
@@ -67,7 +54,7 @@ Window resolve_window(const WindowConfig& cfg, double duration_s, double period_
 
 MetricsConfig read_metrics_config(config::Reader& r) {
   MetricsConfig c;
-  if (r.has("window") && is_scalar(r, "window")) {
+  if (r.has("window") && !r.is_map("window")) {
     c.window.kind = r.choice<WindowKind>("window", {{"all", WindowKind::all}});
   } else if (auto w = r.optional_child("window")) {
     c.window = read_window_map(*w);
