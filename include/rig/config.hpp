@@ -73,7 +73,8 @@ class Reader {
   }
 
   [[nodiscard]] bool has(std::string_view key) const;
-  // For keys that take either a scalar or a map (e.g. `window: all` or `window: {last_periods: 3}`).
+  // For keys that take either a scalar or a map (e.g. `window: all` or `window: {last_periods:
+  // 3}`).
   [[nodiscard]] bool is_map(std::string_view key) const;
   // A required (or, with optional_child, optional) nested map.
   Reader child(std::string_view key);

@@ -99,4 +99,13 @@ struct CommandSet {
 
 enum class ControlledVariable : std::uint8_t { force, position };
 
+// The measured value of a channel's controlled variable, and the signal that carries it.
+[[nodiscard]] inline double controlled_value(const ChannelSample& y,
+                                             ControlledVariable v) noexcept {
+  return v == ControlledVariable::force ? y.force_N : y.position_m;
+}
+[[nodiscard]] inline Signal controlled_signal(ControlledVariable v) noexcept {
+  return v == ControlledVariable::force ? Signal::force : Signal::position;
+}
+
 }  // namespace rig

@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 
-#include "control/measured.hpp"
 #include "control/output_limit.hpp"
 
 namespace rig::control {

@@ -23,13 +23,4 @@ struct Channel {
   double valve_limit_V = 10.0;  // saturation always applied to the valve command
 };
 
-// The measured value of a channel's controlled variable.
-[[nodiscard]] inline double controlled_value(const ChannelSample& y,
-                                             ControlledVariable v) noexcept {
-  return v == ControlledVariable::force ? y.force_N : y.position_m;
-}
-[[nodiscard]] inline Signal controlled_signal(ControlledVariable v) noexcept {
-  return v == ControlledVariable::force ? Signal::force : Signal::position;
-}
-
 }  // namespace rig::rt

@@ -12,10 +12,10 @@
 namespace rig::telemetry {
 
 struct ChannelRecord {
-  double reference = 0.0;         // target value of the controlled variable (N or m)
-  double error = 0.0;             // reference - measured controlled variable
-  ChannelSample y;                // measured + estimated signals (with validity)
-  ChannelCommand u;               // command after shaping (saturation), as written to the HAL
+  double reference = 0.0;  // target value of the controlled variable (N or m)
+  double error = 0.0;      // reference - measured controlled variable
+  ChannelSample y;         // measured + estimated signals (with validity)
+  ChannelCommand u;        // command after shaping (saturation), as written to the HAL
   std::array<double, control::kMaxInternals> internals{};  // controller internals
 };
 

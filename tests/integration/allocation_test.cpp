@@ -4,44 +4,12 @@
 // telemetry push) must not allocate once.
 #include <gtest/gtest.h>
 
-// The replacement operators below pair malloc with free on purpose; GCC cannot see that.
-#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
-
-#include <atomic>
-#include <cstdlib>
-#include <new>
-
 #include "app/rig_setup.hpp"
 #include "rt/clock.hpp"
 #include "rt/cycle.hpp"
+#include "support/allocation_counter.hpp"
 #include "telemetry/columns.hpp"
 #include "telemetry/writer.hpp"
-
-namespace {
-thread_local bool t_counting = false;
-std::atomic<long> g_allocations{0};
-}  // namespace
-
-void* operator new(std::size_t n) {
-  if (t_counting) g_allocations.fetch_add(1, std::memory_order_relaxed);
-  if (void* p = std::malloc(n == 0 ? 1 : n)) return p;
-  throw std::bad_alloc();
-}
-void* operator new[](std::size_t n) {
-  return operator new(n);
-}
-void operator delete(void* p) noexcept {
-  std::free(p);
-}
-void operator delete[](void* p) noexcept {
-  std::free(p);
-}
-void operator delete(void* p, std::size_t) noexcept {
-  std::free(p);
-}
-void operator delete[](void* p, std::size_t) noexcept {
-  std::free(p);
-}
 
 namespace rig {
 namespace {
@@ -64,17 +32,19 @@ long allocations_over_cycles(const std::vector<std::string>& overrides, int cycl
   // Warm-up: first-touch work (lazy statics, first cycle) is allowed before steady state.
   for (int k = 0; k < 100; ++k) (void)cycle.step(k * 1e-3, k, rt::monotonic_ns(), 0.0);
 
-  g_allocations = 0;
-  t_counting = true;
-  for (int k = 100; k < 100 + cycles; ++k) {
-    (void)cycle.step(k * 1e-3, static_cast<std::uint64_t>(k), rt::monotonic_ns(), 0.0);
+  long allocations = 0;
+  {
+    const testing::CountAllocations counter;
+    for (int k = 100; k < 100 + cycles; ++k) {
+      (void)cycle.step(k * 1e-3, static_cast<std::uint64_t>(k), rt::monotonic_ns(), 0.0);
+    }
+    allocations = counter.count();
   }
-  t_counting = false;
   writer.stop();
   EXPECT_EQ(writer.dropped(), 0u);
   EXPECT_EQ(cycle.interlock().first_trip().code, safety::FaultCode::none);
   std::filesystem::remove(csv);
-  return g_allocations.load();
+  return allocations;
 }
 
 TEST(RealTimePath, FullCycleAllocatesNothingInSteadyState) {
@@ -83,13 +53,15 @@ TEST(RealTimePath, FullCycleAllocatesNothingInSteadyState) {
 
 TEST(RealTimePath, CountingReallyCountsAllocations) {
   // The probe itself must be able to fail: an allocation on this thread while counting shows up.
-  g_allocations = 0;
-  t_counting = true;
-  void* p = ::operator new(64);  // a direct call: the compiler may not elide it
-  asm volatile("" : : "r"(p) : "memory");
-  t_counting = false;
-  ::operator delete(p);
-  EXPECT_EQ(g_allocations.load(), 1);
+  long allocations = 0;
+  {
+    const testing::CountAllocations counter;
+    void* p = ::operator new(64);  // a direct call: the compiler may not elide it
+    asm volatile("" : : "r"(p) : "memory");
+    ::operator delete(p);
+    allocations = counter.count();
+  }
+  EXPECT_EQ(allocations, 1);
 }
 
 }  // namespace

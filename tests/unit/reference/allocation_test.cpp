@@ -2,27 +2,8 @@
 
 #include <gtest/gtest.h>
 
-#include <atomic>
-#include <cstdlib>
-#include <new>
-
 #include "reference_test_support.hpp"
-
-namespace {
-std::atomic<long> g_allocations{0};
-}  // namespace
-
-void* operator new(std::size_t size) {
-  ++g_allocations;
-  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept {
-  std::free(p);
-}
-void operator delete(void* p, std::size_t) noexcept {
-  std::free(p);
-}
+#include "support/allocation_counter.hpp"
 
 namespace rig::reference {
 namespace {
@@ -41,10 +22,14 @@ TEST(Trajectories, AtNeverAllocates) {
   };
   for (const char* yaml : configs) {
     auto b = test::from_yaml_ok(yaml);
-    const long before = g_allocations.load();
     double sum = 0.0;
-    for (int k = 0; k < 20000; ++k) sum += b.trajectory->at(k * 1e-3).d3;
-    EXPECT_EQ(g_allocations.load() - before, 0) << yaml;
+    long allocations = 0;
+    {
+      const rig::testing::CountAllocations counter;
+      for (int k = 0; k < 20000; ++k) sum += b.trajectory->at(k * 1e-3).d3;
+      allocations = counter.count();
+    }
+    EXPECT_EQ(allocations, 0) << yaml;
     EXPECT_TRUE(std::isfinite(sum)) << yaml;
   }
 }

@@ -1,28 +1,9 @@
 // read()/write() must not allocate: every operator new in this test binary is counted.
 #include <gtest/gtest.h>
 
-#include <atomic>
-#include <cstdlib>
-#include <new>
-
 #include "rig/config.hpp"
 #include "sim/sim_backend.hpp"
-
-namespace {
-std::atomic<long> g_allocations{0};
-}  // namespace
-
-void* operator new(std::size_t size) {
-  g_allocations.fetch_add(1, std::memory_order_relaxed);
-  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept {
-  std::free(p);
-}
-void operator delete(void* p, std::size_t) noexcept {
-  std::free(p);
-}
+#include "support/allocation_counter.hpp"
 
 namespace rig::sim {
 namespace {
@@ -40,7 +21,7 @@ channels:
   ASSERT_TRUE(doc.context->errors.empty()) << config::report(*doc.context);
   Sample sample;
   CommandSet cmd;
-  const long before = g_allocations.load();
+  const rig::testing::CountAllocations counter;
   for (int k = 0; k < 2000; ++k) {
     sample.t_s = 1.0e-3 * k;
     ASSERT_EQ(backend->read(sample), StepStatus::ok);
@@ -49,7 +30,7 @@ channels:
     ASSERT_EQ(backend->write(cmd), StepStatus::ok);
   }
   backend->safe();
-  EXPECT_EQ(g_allocations.load() - before, 0);
+  EXPECT_EQ(counter.count(), 0);
 }
 
 }  // namespace
