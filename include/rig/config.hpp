@@ -117,6 +117,9 @@ class Reader {
   std::string path_;
   std::shared_ptr<LoadContext> ctx_;
   std::vector<std::string> declared_;
+  // A reader of a map that is missing or could not be loaded: its problem is already reported
+  // once, so it and its children stay silent instead of listing every key inside as missing.
+  bool silent_ = false;
 };
 
 // A parsed YAML document with overrides applied, ready for reading.

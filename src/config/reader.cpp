@@ -103,6 +103,7 @@ std::string Reader::where(std::string_view key) const {
 }
 
 void Reader::fail(std::string_view key, std::string message) {
+  if (silent_) return;
   ctx_->errors.push_back({where(key), key_path(key), std::move(message)});
 }
 
@@ -241,7 +242,10 @@ int Reader::choice_index(std::string_view key, const std::vector<std::string_vie
 Reader Reader::child(std::string_view key) {
   const auto n = value(key, true);
   if (n && !n->IsMap()) fail(key, "expected a map, got " + scalar_or_kind(*n));
-  return Reader(n && n->IsMap() ? *n : YAML::Node(YAML::NodeType::Map), file_, key_path(key), ctx_);
+  const bool usable = n && n->IsMap();
+  Reader r(usable ? *n : YAML::Node(YAML::NodeType::Map), file_, key_path(key), ctx_);
+  r.silent_ = silent_ || !usable;
+  return r;
 }
 
 std::optional<Reader> Reader::optional_child(std::string_view key) {
@@ -272,6 +276,7 @@ std::vector<Reader> Reader::list(std::string_view key, std::size_t min_size, std
           {mark_text(file_, n[i].Mark()), element, "expected a map, got " + scalar_or_kind(n[i])});
     }
     out.emplace_back(n[i].IsMap() ? n[i] : YAML::Node(YAML::NodeType::Map), file_, element, ctx_);
+    out.back().silent_ = silent_ || !n[i].IsMap();
   }
   return out;
 }
@@ -298,14 +303,18 @@ Reader Reader::child_or_file(std::string_view key) {
     YAML::Node loaded =
         embedded != embedded_files().end() ? YAML::Load(embedded->second) : YAML::LoadFile(target);
     if (!loaded.IsMap()) fail(key, "file " + target + " does not hold a YAML map");
-    return Reader(loaded.IsMap() ? loaded : YAML::Node(YAML::NodeType::Map), target, key_path(key),
-                  ctx_);
+    Reader r(loaded.IsMap() ? loaded : YAML::Node(YAML::NodeType::Map), target, key_path(key),
+             ctx_);
+    r.silent_ = silent_ || !loaded.IsMap();
+    return r;
   } catch (const YAML::BadFile&) {
     fail(key, "cannot open file " + target);
   } catch (const YAML::Exception& e) {
     ctx_->errors.push_back({mark_text(target, e.mark), key_path(key), e.msg});
   }
-  return Reader(YAML::Node(YAML::NodeType::Map), target, key_path(key), ctx_);
+  Reader r(YAML::Node(YAML::NodeType::Map), target, key_path(key), ctx_);
+  r.silent_ = true;
+  return r;
 }
 
 void Reader::done() {

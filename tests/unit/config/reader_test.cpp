@@ -174,3 +174,23 @@ TEST(ConfigRange, OpenAndClosedBoundsAndNonFinite) {
 
 }  // namespace
 }  // namespace rig::config
+
+namespace rig::config {
+namespace {
+
+TEST(ConfigReader, MissingMapIsOneErrorNotOnePerKeyInside) {
+  auto doc = load_text("other: 1\n", "rig.yaml", {});
+  ASSERT_TRUE(doc.root);
+  auto gains = doc.root->child("gains");
+  (void)gains.number("kp", Range::positive());
+  (void)gains.number("ki", Range::positive());
+  gains.error("kp", "cross-field check on defaults");
+  gains.done();
+  (void)doc.root->integer("other", 0, 5);
+  doc.root->done();
+  ASSERT_EQ(doc.context->errors.size(), 1u) << report(*doc.context);
+  EXPECT_EQ(doc.context->errors[0].key, "gains");
+}
+
+}  // namespace
+}  // namespace rig::config
