@@ -1,5 +1,8 @@
 #include "app/cli.hpp"
 
+#include <spdlog/sinks/stdout_color_sinks.h>
+#include <spdlog/spdlog.h>
+
 #include <charconv>
 #include <iostream>
 
@@ -73,6 +76,8 @@ std::optional<std::string> parse_run_options(const std::vector<std::string>& arg
 }
 
 int main_entry(int argc, char** argv) {
+  // Diagnostics go to stderr; stdout carries the run's summary only.
+  if (!spdlog::get("rigd")) spdlog::set_default_logger(spdlog::stderr_color_mt("rigd"));
   std::vector<std::string> args(argv + 1, argv + argc);
   if (args.empty() || args[0] == "--help" || args[0] == "-h" || args[0] == "help") {
     std::cout << usage();

@@ -1,5 +1,6 @@
 #include "app/run_command.hpp"
 
+#include <spdlog/spdlog.h>
 #include <unistd.h>
 
 #include <csignal>
@@ -53,7 +54,7 @@ int run_command(const RunOptions& options) {
   std::signal(SIGINT, SIG_DFL);
   std::signal(SIGTERM, SIG_DFL);
 
-  for (const auto& w : result.warnings) std::cerr << "warning: " << w << "\n";
+  for (const auto& w : result.warnings) spdlog::warn("{}", w);
   if (!result.error.empty()) std::cerr << "rigd run: " << result.error << "\n";
   if (!result.channels.empty()) std::cout << summary_text(result, setup);
   return result.exit_code;
