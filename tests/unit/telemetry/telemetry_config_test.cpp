@@ -4,21 +4,14 @@
 
 #include <string>
 
+#include "support/read_section.hpp"
+
 namespace rig::telemetry {
 namespace {
 
-struct Parsed {
-  TelemetryConfig cfg;
-  std::string errors;
-};
-Parsed parse(const std::string& yaml) {
-  auto doc = config::load_text(yaml, "test.yaml", {});
-  EXPECT_TRUE(doc.root.has_value());
-  auto t = doc.root->child("telemetry");
-  Parsed p{read_telemetry_config(t), ""};
-  doc.root->done();
-  p.errors = config::report(*doc.context);
-  return p;
+auto parse(const std::string& yaml) {
+  return testing::read_section(yaml, "telemetry",
+                               [](config::Reader& r) { return read_telemetry_config(r); });
 }
 
 TEST(TelemetryConfig, DefaultsToA65536RecordRingWithoutDecimation) {

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "rig/config.hpp"
+#include "support/read_section.hpp"
 
 namespace rig::telemetry {
 namespace {
@@ -55,18 +56,9 @@ TEST(Window, AllIsTheWholeRun) {
   EXPECT_FALSE(w.whole_run_fallback);
 }
 
-struct Parsed {
-  MetricsConfig cfg;
-  std::string errors;
-};
-Parsed parse(const std::string& yaml) {
-  auto doc = config::load_text(yaml, "test.yaml", {});
-  EXPECT_TRUE(doc.root.has_value());
-  auto m = doc.root->child("metrics");
-  Parsed p{read_metrics_config(m), ""};
-  doc.root->done();
-  p.errors = config::report(*doc.context);
-  return p;
+auto parse(const std::string& yaml) {
+  return testing::read_section(yaml, "metrics",
+                               [](config::Reader& r) { return read_metrics_config(r); });
 }
 
 TEST(MetricsConfig, ReadsEachWindowForm) {
