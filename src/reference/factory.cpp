@@ -8,6 +8,7 @@
 #include "reference/csv_profile.hpp"
 #include "reference/multisine.hpp"
 #include "reference/ramps.hpp"
+#include "reference/random.hpp"
 #include "reference/sine.hpp"
 #include "reference/tanh_step.hpp"
 #include "rig/reference.hpp"
@@ -28,7 +29,7 @@ struct Maker {
 constexpr Maker kMakers[] = {
     {"constant", make_constant}, {"sine", make_sine},           {"tanh_step", make_tanh_step},
     {"chirp", make_chirp},       {"multisine", make_multisine}, {"ramps", make_ramps},
-    {"csv", make_csv},
+    {"csv", make_csv},           {"random", make_random},
 };
 
 }  // namespace
