@@ -6,6 +6,8 @@
 #include <array>
 #include <string_view>
 
+#include "control/lsfi.hpp"
+#include "control/nlc.hpp"
 #include "control/open_loop.hpp"
 #include "control/pid.hpp"
 
@@ -22,6 +24,8 @@ struct Entry {
 constexpr std::array kRegistry{
     Entry{"pid", &make_pid},
     Entry{"open_loop", &make_open_loop},
+    Entry{"nlc", &make_nlc},
+    Entry{"lsfi", &make_lsfi},
 };
 
 std::string expected_types() {
