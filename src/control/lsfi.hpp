@@ -29,13 +29,13 @@
 //   u = u_0 - K (xi - xi_0),    K by Ackermann's formula on the diagonally scaled (A, B).
 //
 // Poles. The open-loop poles on config/rigs/paper004.yaml (F_0 = 0) are the integrator at 0,
-// the leakage pole at about -3 1/s and the lightly damped hydraulic/specimen pair near
-// -50 +/- 2270j 1/s (361 Hz). Paper 004 reports that ITAE or Bessel placements "resulted in a very
-// oscillatory response ... for closed-loop bandwidth choices as small as 10 Hz": placing all poles
-// fast demands large gains on x and v, which the 1 kHz loop, its one-sample delay, the 30 Hz
-// velocity estimate and the unmodelled 100 Hz valve cannot deliver. So, as the paper does, the
-// near-axis poles are moved (the integrator and leakage poles to tens of 1/s, the hydraulic pair
-// damped in place) and the rest left where they are; config/paper004.yaml documents the set used.
+// the leakage/velocity pole at -6.8 1/s and the lightly damped hydraulic/specimen pair at
+// -61 +/- 1716j 1/s (273 Hz, zeta 0.035). Paper 004 reports that ITAE or Bessel placements
+// "resulted in a very oscillatory response ... for closed-loop bandwidth choices as small as
+// 10 Hz": placing all poles fast demands large gains on x and v, which the 1 kHz loop, the 30 Hz
+// velocity estimate and the unmodelled 100 Hz valve cannot deliver. So, as the paper does, only
+// the near-axis poles are moved (integrator and leakage pole to -80 and -160 1/s in
+// config/scenarios/paper004-*.yaml) and the hydraulic pair is left where it is.
 //
 // Anti-windup: the integral is held while the command is saturated in the direction it pushes.
 
