@@ -10,6 +10,7 @@
 #include "control/nlc.hpp"
 #include "control/open_loop.hpp"
 #include "control/pid.hpp"
+#include "control/tvcrc.hpp"
 
 namespace rig::control {
 namespace {
@@ -26,6 +27,7 @@ constexpr std::array kRegistry{
     Entry{"open_loop", &make_open_loop},
     Entry{"nlc", &make_nlc},
     Entry{"lsfi", &make_lsfi},
+    Entry{"tvcrc", &make_tvcrc},
 };
 
 std::string expected_types() {
