@@ -34,9 +34,10 @@ if(RIG_HAL_SIM)
   rig_test(integration integration DEPS rig_app rig::hal_sim rig::core)
 endif()
 
-# Every shipped full rig configuration must validate (plant files under config/rigs are read
+# Every shipped rig configuration and scenario must validate (plant files under config/rigs are read
 # through them).
 if(TARGET rigd)
-  file(GLOB shipped_configs CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/config/*.yaml)
+  file(GLOB shipped_configs CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/config/*.yaml
+                                              ${PROJECT_SOURCE_DIR}/config/scenarios/*.yaml)
   add_test(NAME ShippedConfigs.AllValidate COMMAND rigd check-config ${shipped_configs})
 endif()

@@ -41,10 +41,26 @@ struct Range {
   [[nodiscard]] std::string describe() const;
 };
 
-// State shared by all readers of one load: the error list and the --set overrides.
+// A whole YAML subtree put in place of a key before reading, e.g. a scenario variant's
+// controller map. Its nodes keep the marks of the file they were parsed from, so errors inside
+// it name that file's line and column.
+struct NodeOverride {
+  std::string path;  // a.b.0.c or a.b[0].c
+  YAML::Node value;
+  std::string file;  // the file `value` was parsed from
+};
+
+// Where an overridden key came from: a "--set k=v" (origin) or a subtree of another file (file).
+struct OverrideOrigin {
+  std::string path;  // normalised dotted path
+  std::string origin;
+  std::string file;
+};
+
+// State shared by all readers of one load: the error list and the overrides.
 struct LoadContext {
   std::vector<Error> errors;
-  std::vector<std::pair<std::string, std::string>> overrides;  // normalised key path -> "--set .."
+  std::vector<OverrideOrigin> overrides;
 };
 
 class Reader {
@@ -60,6 +76,11 @@ class Reader {
   std::vector<double> numbers(std::string_view key, Range range, std::size_t min_size,
                               std::size_t max_size,
                               std::optional<std::vector<double>> fallback = {});
+
+  std::vector<std::string> texts(std::string_view key, std::size_t min_size, std::size_t max_size,
+                                 std::optional<std::vector<std::string>> fallback = {});
+  // Declares `key` and returns its node untouched (a subtree handed on to be read elsewhere).
+  std::optional<YAML::Node> raw(std::string_view key);
 
   // One of a fixed set of names, mapped to a value (an enum, usually).
   template <class T>
@@ -110,6 +131,8 @@ class Reader {
   std::optional<YAML::Node> value(std::string_view key, bool required);
   std::string key_path(std::string_view key) const;
   std::string where(std::string_view key) const;
+  // file:line:column of a node at `dotted_path`, honouring overrides.
+  std::string locate(const std::string& path, const YAML::Mark& mark) const;
   void fail(std::string_view key, std::string message);
 
   YAML::Node node_;
@@ -130,7 +153,8 @@ struct Document {
 
 // Loads `file`, applies `--set key.path=value` overrides (list elements by index: a.0.b or
 // a[0].b), and returns the root reader. Syntax errors land in context->errors.
-Document load(const std::string& file, const std::vector<std::string>& overrides);
+Document load(const std::string& file, const std::vector<std::string>& overrides,
+              const std::vector<NodeOverride>& node_overrides = {});
 // Same, from text (tests, and the embedded default configuration).
 Document load_text(const std::string& text, const std::string& name,
                    const std::vector<std::string>& overrides);

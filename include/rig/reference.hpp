@@ -11,7 +11,7 @@ namespace rig::reference {
 
 // Reads `type:` and that type's keys from `r` (and calls r.done()). Errors go to r's context;
 // on error a usable placeholder (a constant 0) is still returned so reading can go on.
-// Types: constant, sine, tanh_step, chirp, multisine, ramps, csv.
+// Types: constant, sine, tanh_step, chirp, multisine, ramps, csv, random.
 std::unique_ptr<Trajectory> make(config::Reader& r);
 
 }  // namespace rig::reference

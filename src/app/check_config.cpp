@@ -4,21 +4,24 @@
 
 #include "app/exit_codes.hpp"
 #include "app/rig_setup.hpp"
+#include "app/scenario.hpp"
 
 namespace rig::app {
 
 int check_config_command(const std::vector<std::string>& files) {
   bool all_ok = true;
   for (const auto& file : files) {
-    const RigSetup setup = load_rig(file, {});
-    if (setup.ok()) {
-      std::cout << file << ": ok\n";
+    const bool scenario = is_scenario_file(file);
+    const std::vector<config::Error> errors =
+        scenario ? load_scenario(file).errors : load_rig(file, {}).errors;
+    if (errors.empty()) {
+      std::cout << file << ": ok" << (scenario ? " (scenario)" : "") << "\n";
       continue;
     }
     all_ok = false;
-    for (const auto& e : setup.errors) std::cerr << e.str() << "\n";
-    std::cerr << file << ": " << setup.errors.size() << " error"
-              << (setup.errors.size() == 1 ? "" : "s") << "\n";
+    for (const auto& e : errors) std::cerr << e.str() << "\n";
+    std::cerr << file << ": " << errors.size() << " error" << (errors.size() == 1 ? "" : "s")
+              << "\n";
   }
   return all_ok ? kExitOk : kExitConfig;
 }

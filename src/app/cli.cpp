@@ -7,6 +7,7 @@
 #include <iostream>
 
 #include "app/check_config.hpp"
+#include "app/compare_command.hpp"
 #include "app/exit_codes.hpp"
 #include "app/run_command.hpp"
 
@@ -22,8 +23,12 @@ usage:
       reference to zero, drive outputs safe, write DIR/telemetry.csv and DIR/metrics.json and
       print a summary. Without --config, the embedded default (config/sim.yaml: a 3000 N, 1 Hz
       sine force test on the simulated rig of paper 000).
+  rigd compare --scenario FILE [--out DIR] [--plots] [--set key.path=value]... [--quiet]
+      Runs every controller variant of a scenario (config/scenarios/) on the same rig,
+      reference, disturbances and seed in virtual time and prints the papers' table; writes
+      DIR/summary.json, DIR/summary.csv and DIR/<variant>/telemetry.csv (PNG plots with --plots).
   rigd check-config FILE...
-      Validates files and prints every error (file:line:column: key: message).
+      Validates rig files and scenarios and prints every error (file:line:column: key: message).
   rigd --help
 
 exit codes: 0 ok, 1 usage, 2 configuration error, 3 fault during the run, 4 HAL error,
@@ -92,6 +97,14 @@ int main_entry(int argc, char** argv) {
       return kExitUsage;
     }
     return run_command(options);
+  }
+  if (command == "compare") {
+    CompareOptions options;
+    if (const auto err = parse_compare_options(args, options)) {
+      std::cerr << "rigd compare: " << *err << "\n\n" << usage();
+      return kExitUsage;
+    }
+    return compare_command(options);
   }
   if (command == "check-config" || command == "--check-config") {
     if (args.empty()) {

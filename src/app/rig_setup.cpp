@@ -94,8 +94,9 @@ RigSetup finish(config::Document doc, std::string source) {
 
 }  // namespace
 
-RigSetup load_rig(const std::string& file, const std::vector<std::string>& overrides) {
-  return finish(config::load(file, overrides), file);
+RigSetup load_rig(const std::string& file, const std::vector<std::string>& overrides,
+                  const std::vector<config::NodeOverride>& node_overrides) {
+  return finish(config::load(file, overrides, node_overrides), file);
 }
 
 RigSetup load_embedded_default(const std::vector<std::string>& overrides) {

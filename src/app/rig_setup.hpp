@@ -36,8 +36,10 @@ struct RigSetup {
   [[nodiscard]] bool ok() const noexcept { return errors.empty(); }
 };
 
-// Loads and validates; `overrides` are `--set key.path=value` strings.
-RigSetup load_rig(const std::string& file, const std::vector<std::string>& overrides);
+// Loads and validates; `overrides` are `--set key.path=value` strings, `node_overrides` whole
+// subtrees from another file (a scenario variant's controller), applied before them.
+RigSetup load_rig(const std::string& file, const std::vector<std::string>& overrides,
+                  const std::vector<config::NodeOverride>& node_overrides = {});
 // The configuration compiled into rigd (config/sim.yaml and the plant it names).
 RigSetup load_embedded_default(const std::vector<std::string>& overrides);
 

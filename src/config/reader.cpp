@@ -92,14 +92,21 @@ std::string Reader::key_path(std::string_view key) const {
   return path_ + "." + std::string(key);
 }
 
-std::string Reader::where(std::string_view key) const {
-  const std::string dotted = normalise_path(key_path(key));
-  for (const auto& [path, origin] : ctx_->overrides) {
-    if (dotted == path || dotted.starts_with(path + ".")) return origin;
+std::string Reader::locate(const std::string& path, const YAML::Mark& mark) const {
+  const std::string dotted = normalise_path(path);
+  // The last matching override wins, as it was applied last.
+  for (auto it = ctx_->overrides.rbegin(); it != ctx_->overrides.rend(); ++it) {
+    if (dotted == it->path || dotted.starts_with(it->path + ".")) {
+      return it->file.empty() ? it->origin : mark_text(it->file, mark);
+    }
   }
+  return mark_text(file_, mark);
+}
+
+std::string Reader::where(std::string_view key) const {
   const YAML::Node& map = node_;
   const YAML::Node n = map.IsMap() ? map[std::string(key)] : YAML::Node();
-  return mark_text(file_, map.IsMap() && n.IsDefined() ? n.Mark() : node_.Mark());
+  return locate(key_path(key), map.IsMap() && n.IsDefined() ? n.Mark() : node_.Mark());
 }
 
 void Reader::fail(std::string_view key, std::string message) {
@@ -213,15 +220,48 @@ std::vector<double> Reader::numbers(std::string_view key, Range range, std::size
     double v = 0.0;
     const std::string element = std::string(key) + "[" + std::to_string(i) + "]";
     if (!n[i].IsScalar() || !YAML::convert<double>::decode(n[i], v)) {
-      ctx_->errors.push_back({mark_text(file_, n[i].Mark()), key_path(element),
+      ctx_->errors.push_back({locate(key_path(element), n[i].Mark()), key_path(element),
                               "expected a number, got " + scalar_or_kind(n[i])});
     } else if (!range.contains(v)) {
-      ctx_->errors.push_back({mark_text(file_, n[i].Mark()), key_path(element),
+      ctx_->errors.push_back({locate(key_path(element), n[i].Mark()), key_path(element),
                               "must be " + range.describe() + " (got " + n[i].Scalar() + ")"});
     }
     out.push_back(v);
   }
   return out;
+}
+
+std::vector<std::string> Reader::texts(std::string_view key, std::size_t min_size,
+                                       std::size_t max_size,
+                                       std::optional<std::vector<std::string>> fallback) {
+  const auto found = value(key, !fallback);
+  if (!found) return fallback.value_or(std::vector<std::string>{});
+  const YAML::Node& n = *found;
+  if (!n.IsSequence()) {
+    fail(key, "expected a list of strings, got " + scalar_or_kind(n));
+    return fallback.value_or(std::vector<std::string>{});
+  }
+  if (n.size() < min_size || n.size() > max_size) {
+    fail(key, "expected " + std::to_string(min_size) + ".." + std::to_string(max_size) +
+                  " strings, got " + std::to_string(n.size()));
+  }
+  std::vector<std::string> out;
+  for (std::size_t i = 0; i < n.size(); ++i) {
+    const std::string element = std::string(key) + "[" + std::to_string(i) + "]";
+    if (!n[i].IsScalar()) {
+      if (!silent_) {
+        ctx_->errors.push_back({locate(key_path(element), n[i].Mark()), key_path(element),
+                                "expected a string, got " + scalar_or_kind(n[i])});
+      }
+      continue;
+    }
+    out.push_back(n[i].Scalar());
+  }
+  return out;
+}
+
+std::optional<YAML::Node> Reader::raw(std::string_view key) {
+  return value(key, false);
 }
 
 int Reader::choice_index(std::string_view key, const std::vector<std::string_view>& names,
@@ -273,7 +313,7 @@ std::vector<Reader> Reader::list(std::string_view key, std::size_t min_size, std
     const std::string element = key_path(key) + "[" + std::to_string(i) + "]";
     if (!n[i].IsMap()) {
       ctx_->errors.push_back(
-          {mark_text(file_, n[i].Mark()), element, "expected a map, got " + scalar_or_kind(n[i])});
+          {locate(element, n[i].Mark()), element, "expected a map, got " + scalar_or_kind(n[i])});
     }
     out.emplace_back(n[i].IsMap() ? n[i] : YAML::Node(YAML::NodeType::Map), file_, element, ctx_);
     out.back().silent_ = silent_ || !n[i].IsMap();
@@ -322,7 +362,7 @@ void Reader::done() {
   for (const auto& entry : node_) {
     const std::string key = entry.first.Scalar();
     if (std::find(declared_.begin(), declared_.end(), key) == declared_.end()) {
-      ctx_->errors.push_back({mark_text(file_, entry.first.Mark()), key_path(key),
+      ctx_->errors.push_back({locate(key_path(key), entry.first.Mark()), key_path(key),
                               "unknown key" + (path_.empty() ? "" : " in " + path_)});
     }
   }
@@ -330,23 +370,14 @@ void Reader::done() {
 
 namespace {
 
-// Applies one "--set a.b.c=value" to the tree, creating maps on the way as needed. The value is
-// parsed as YAML so numbers, booleans and lists keep their types.
-void apply_override(YAML::Node root, const std::string& assignment, LoadContext& ctx) {
-  const auto eq = assignment.find('=');
-  const std::string origin = "--set " + assignment;
-  if (eq == std::string::npos || eq == 0) {
-    ctx.errors.push_back({origin, assignment, "expected key.path=value"});
-    return;
-  }
-  const std::string path = assignment.substr(0, eq);
+// Puts `value` at `path` in the tree, creating maps on the way as needed. `origin` names the
+// override in errors about the path itself.
+bool put(YAML::Node root, const std::string& path, const YAML::Node& value,
+         const std::string& origin, LoadContext& ctx) {
   const auto parts = split_path(path);
-  YAML::Node value;
-  try {
-    value = YAML::Load(assignment.substr(eq + 1));
-  } catch (const YAML::Exception& e) {
-    ctx.errors.push_back({origin, path, "value is not valid YAML: " + e.msg});
-    return;
+  if (parts.empty()) {
+    ctx.errors.push_back({origin, path, "empty key path"});
+    return false;
   }
   YAML::Node cur = root;
   for (std::size_t i = 0; i + 1 < parts.size(); ++i) {
@@ -355,16 +386,17 @@ void apply_override(YAML::Node root, const std::string& assignment, LoadContext&
       const auto index = std::stoul(parts[i]);
       if (index >= cur.size()) {
         ctx.errors.push_back({origin, path, "list index " + parts[i] + " is out of range"});
-        return;
+        return false;
       }
       next.reset(cur[index]);
     } else if (cur.IsMap() || cur.IsNull()) {
-      if (!cur[parts[i]].IsDefined() || cur[parts[i]].IsNull())
+      if (!cur[parts[i]].IsDefined() || cur[parts[i]].IsNull()) {
         cur[parts[i]] = YAML::Node(YAML::NodeType::Map);
+      }
       next.reset(cur[parts[i]]);
     } else {
       ctx.errors.push_back({origin, path, "'" + parts[i] + "' is not a map or a list"});
-      return;
+      return false;
     }
     cur.reset(next);
   }
@@ -372,20 +404,50 @@ void apply_override(YAML::Node root, const std::string& assignment, LoadContext&
     const auto index = std::stoul(parts.back());
     if (index >= cur.size()) {
       ctx.errors.push_back({origin, path, "list index " + parts.back() + " is out of range"});
-      return;
+      return false;
     }
     cur[index] = value;
   } else if (cur.IsMap()) {
     cur[parts.back()] = value;
   } else {
     ctx.errors.push_back({origin, path, "cannot set a key below a scalar"});
+    return false;
+  }
+  return true;
+}
+
+// Applies one "--set a.b.c=value". The value is parsed as YAML so numbers, booleans, lists and
+// maps keep their types.
+void apply_override(YAML::Node root, const std::string& assignment, LoadContext& ctx) {
+  const auto eq = assignment.find('=');
+  const std::string origin = "--set " + assignment;
+  if (eq == std::string::npos || eq == 0) {
+    ctx.errors.push_back({origin, assignment, "expected key.path=value"});
     return;
   }
-  ctx.overrides.emplace_back(normalise_path(path), origin);
+  const std::string path = assignment.substr(0, eq);
+  YAML::Node value;
+  try {
+    value = YAML::Load(assignment.substr(eq + 1));
+  } catch (const YAML::Exception& e) {
+    ctx.errors.push_back({origin, path, "value is not valid YAML: " + e.msg});
+    return;
+  }
+  if (put(root, path, value, origin, ctx)) {
+    ctx.overrides.push_back({normalise_path(path), origin, ""});
+  }
+}
+
+void apply_node_override(YAML::Node root, const NodeOverride& o, LoadContext& ctx) {
+  const std::string origin = mark_text(o.file, o.value.Mark());
+  if (put(root, o.path, o.value, origin, ctx)) {
+    ctx.overrides.push_back({normalise_path(o.path), origin, o.file});
+  }
 }
 
 Document finish_load(std::function<YAML::Node()> parse, const std::string& name,
-                     const std::vector<std::string>& overrides) {
+                     const std::vector<std::string>& overrides,
+                     const std::vector<NodeOverride>& node_overrides) {
   Document doc{std::make_shared<LoadContext>(), std::nullopt};
   YAML::Node root;
   try {
@@ -401,6 +463,8 @@ Document finish_load(std::function<YAML::Node()> parse, const std::string& name,
     doc.context->errors.push_back({name, "", "the top level must be a map"});
     return doc;
   }
+  // Subtrees first, so that a --set can still adjust a key inside one.
+  for (const auto& o : node_overrides) apply_node_override(root, o, *doc.context);
   for (const auto& o : overrides) apply_override(root, o, *doc.context);
   doc.root.emplace(root, name, "", doc.context);
   return doc;
@@ -408,13 +472,14 @@ Document finish_load(std::function<YAML::Node()> parse, const std::string& name,
 
 }  // namespace
 
-Document load(const std::string& file, const std::vector<std::string>& overrides) {
-  return finish_load([&] { return YAML::LoadFile(file); }, file, overrides);
+Document load(const std::string& file, const std::vector<std::string>& overrides,
+              const std::vector<NodeOverride>& node_overrides) {
+  return finish_load([&] { return YAML::LoadFile(file); }, file, overrides, node_overrides);
 }
 
 Document load_text(const std::string& text, const std::string& name,
                    const std::vector<std::string>& overrides) {
-  return finish_load([&] { return YAML::Load(text); }, name, overrides);
+  return finish_load([&] { return YAML::Load(text); }, name, overrides, {});
 }
 
 std::string report(const LoadContext& ctx) {

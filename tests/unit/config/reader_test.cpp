@@ -3,6 +3,9 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <filesystem>
+#include <fstream>
+
 #include "rig/config.hpp"
 
 namespace rig::config {
@@ -190,6 +193,30 @@ TEST(ConfigReader, MissingMapIsOneErrorNotOnePerKeyInside) {
   doc.root->done();
   ASSERT_EQ(doc.context->errors.size(), 1u) << report(*doc.context);
   EXPECT_EQ(doc.context->errors[0].key, "gains");
+}
+
+}  // namespace
+}  // namespace rig::config
+
+namespace rig::config {
+namespace {
+
+TEST(ConfigReader, NodeOverrideErrorsPointIntoTheFileTheSubtreeCameFrom) {
+  const YAML::Node scenario = YAML::Load("variants:\n  - gains:\n      kp: -2\n      kx: 1\n");
+  const YAML::Node gains = scenario["variants"][0]["gains"];
+  auto doc = load_text("gains: {kp: 1}\nmode: a\n", "rig.yaml", {});
+  // load_text has no node overrides; go through a file so that load() applies one.
+  const auto file = std::filesystem::temp_directory_path() / "rigd_node_override.yaml";
+  std::ofstream(file) << "gains: {kp: 1}\nmode: a\n";
+  doc = load(file.string(), {}, {{"gains", gains, "scenario.yaml"}});
+  ASSERT_TRUE(doc.root);
+  (void)read(*doc.root);
+  ASSERT_EQ(doc.context->errors.size(), 2u) << report(*doc.context);
+  EXPECT_EQ(doc.context->errors[0].where, "scenario.yaml:3:11");
+  EXPECT_EQ(doc.context->errors[0].key, "gains.kp");
+  EXPECT_EQ(doc.context->errors[1].where, "scenario.yaml:4:7");
+  EXPECT_EQ(doc.context->errors[1].key, "gains.kx");
+  std::filesystem::remove(file);
 }
 
 }  // namespace

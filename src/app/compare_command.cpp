@@ -1,0 +1,215 @@
+#include "app/compare_command.hpp"
+
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+
+#include "app/exit_codes.hpp"
+#include "telemetry/columns.hpp"
+#include "telemetry/json_writer.hpp"
+
+#ifndef RIG_PLOT_SCRIPT
+#define RIG_PLOT_SCRIPT ""
+#endif
+#ifndef RIG_INSTALLED_PLOT_SCRIPT
+#define RIG_INSTALLED_PLOT_SCRIPT ""
+#endif
+
+namespace rig::app {
+
+namespace {
+
+std::string default_out_dir(const std::string& scenario) {
+  return (std::filesystem::path("runs/compare") / std::filesystem::path(scenario).stem()).string();
+}
+
+std::string fault_name(const RunResult& r) {
+  return std::string(safety::code_name(r.trip.code));
+}
+
+std::string summary_json(const CompareResult& c, const Scenario& s) {
+  telemetry::JsonWriter j;
+  j.begin_array();
+  for (const auto& v : c.variants) {
+    const auto& ch = v.run.channels.front();
+    j.begin_object()
+        .field("variant", v.variant)
+        .field("controller", ch.controller)
+        .field("pe", ch.metrics.pe)
+        .field("rmse", ch.metrics.rmse)
+        .field("mean_abs", ch.metrics.mean_abs)
+        .field("std_abs", ch.metrics.std_abs)
+        .field("unit", telemetry::unit_of(ch.controlled))
+        .field("cycles", v.run.stats.cycles)
+        .field("dropped_records", v.run.dropped_records)
+        .field("fault", fault_name(v.run))
+        .field("telemetry", v.slug + "/telemetry.csv")
+        .field("scenario", s.title)
+        .end_object();
+  }
+  j.end_array();
+  return j.str();
+}
+
+std::string summary_csv(const CompareResult& c) {
+  std::string out =
+      "variant,controller,unit,pe,rmse,mean_abs,std_abs,cycles,dropped_records,fault\n";
+  for (const auto& v : c.variants) {
+    const auto& ch = v.run.channels.front();
+    char line[512];
+    std::snprintf(line, sizeof line, "\"%s\",%s,%s,%.17g,%.17g,%.17g,%.17g,%llu,%llu,%s\n",
+                  v.variant.c_str(), ch.controller.c_str(), telemetry::unit_of(ch.controlled),
+                  ch.metrics.pe, ch.metrics.rmse, ch.metrics.mean_abs, ch.metrics.std_abs,
+                  static_cast<unsigned long long>(v.run.stats.cycles),
+                  static_cast<unsigned long long>(v.run.dropped_records),
+                  fault_name(v.run).c_str());
+    out += line;
+  }
+  return out;
+}
+
+std::string table(const CompareResult& c, const Scenario& s) {
+  std::string out = "rigd compare: " + s.file + "\n  " + s.title + "\n\n";
+  int width = 7;
+  for (const auto& v : c.variants) width = std::max(width, static_cast<int>(v.variant.size()));
+  char line[512];
+  std::snprintf(line, sizeof line, "  %-*s %-12s %11s %11s %11s %11s %8s %8s  %s\n", width,
+                "variant", "controller", "PE", "RMSE", "mean|e|", "std|e|", "cycles", "dropped",
+                "fault");
+  out += line;
+  for (const auto& v : c.variants) {
+    const auto& ch = v.run.channels.front();
+    const char* u = telemetry::unit_of(ch.controlled);
+    std::snprintf(line, sizeof line,
+                  "  %-*s %-12s %9.4g %-1s %9.4g %-1s %9.4g %-1s %9.4g %-1s %8llu %8llu  %s\n",
+                  width, v.variant.c_str(), ch.controller.c_str(), ch.metrics.pe, u,
+                  ch.metrics.rmse, u, ch.metrics.mean_abs, u, ch.metrics.std_abs, u,
+                  static_cast<unsigned long long>(v.run.stats.cycles),
+                  static_cast<unsigned long long>(v.run.dropped_records),
+                  v.run.trip.code == safety::FaultCode::none ? "-" : fault_name(v.run).c_str());
+    out += line;
+  }
+  if (!c.variants.empty()) {
+    const auto& w = c.variants.front().run.channels.front().window;
+    std::snprintf(line, sizeof line, "\n  metrics window %.2f..%.2f s%s\n", w.start_s,
+                  std::min(w.end_s, c.variants.front().run.duration_s),
+                  w.whole_run_fallback ? " (whole run)" : "");
+    out += line;
+  }
+  return out;
+}
+
+bool write_file(const std::filesystem::path& path, const std::string& text) {
+  std::ofstream f(path);
+  f << text;
+  return static_cast<bool>(f);
+}
+
+// The plotting script beside the sources (a build tree) or where `install` put it.
+std::string plot_script() {
+  for (const char* candidate : {RIG_PLOT_SCRIPT, RIG_INSTALLED_PLOT_SCRIPT}) {
+    if (*candidate != '\0' && std::filesystem::exists(candidate)) return candidate;
+  }
+  return "";
+}
+
+void make_plots(const std::string& out_dir) {
+  const std::string script = plot_script();
+  if (script.empty()) {
+    std::cerr << "plots skipped: plot_compare.py is not installed\n";
+    return;
+  }
+  // Debian's python3 (not a user's pyenv shim) is the one that sees python3-matplotlib.
+  const std::string python =
+      std::filesystem::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3";
+  const std::string cmd = python + " '" + script + "' '" + out_dir + "'";
+  const int rc = std::system(cmd.c_str());
+  if (rc != 0) {
+    std::cerr << "plots skipped: " << cmd << " failed (exit " << rc
+              << "); install python3-matplotlib (Debian) for --plots\n";
+  }
+}
+
+}  // namespace
+
+std::optional<std::string> parse_compare_options(const std::vector<std::string>& args,
+                                                 CompareOptions& out) {
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    const std::string& a = args[i];
+    if (a == "--plots") {
+      out.plots = true;
+    } else if (a == "--quiet" || a == "-q") {
+      out.quiet = true;
+    } else if (a == "--scenario" || a == "--out" || a == "--set") {
+      if (i + 1 >= args.size()) return "option " + a + " needs a value";
+      const std::string& value = args[++i];
+      if (a == "--scenario") {
+        out.scenario = value;
+      } else if (a == "--out") {
+        out.out_dir = value;
+      } else if (value.find('=') == std::string::npos) {
+        return "--set needs key.path=value, got '" + value + "'";
+      } else {
+        out.overrides.push_back(value);
+      }
+    } else {
+      return "unknown option '" + a + "'";
+    }
+  }
+  if (out.scenario.empty()) return "--scenario FILE is required";
+  return std::nullopt;
+}
+
+CompareResult run_compare(const Scenario& scenario, const CompareOptions& options) {
+  CompareResult c;
+  c.out_dir = options.out_dir.empty() ? default_out_dir(scenario.file) : options.out_dir;
+  for (const auto& v : scenario.variants) {
+    Variant variant = v;
+    // Virtual time for every variant: the comparison is deterministic for the scenario's seed.
+    variant.sets.push_back("run.clock=virtual");
+    variant.sets.push_back("run.out_dir=" + (std::filesystem::path(c.out_dir) / v.slug).string());
+    RigSetup setup = variant_setup(scenario, variant);
+    if (!setup.ok()) {
+      c.exit_code = kExitConfig;
+      return c;
+    }
+    if (!options.quiet) std::cerr << "  running " << v.name << " ...\n";
+    VariantResult r{v.name, v.slug, run_rig(setup)};
+    if (r.run.channels.empty()) {
+      c.exit_code = r.run.exit_code;
+      std::cerr << "rigd compare: variant '" << v.name << "': " << r.run.error << "\n";
+      return c;
+    }
+    if (r.run.exit_code != kExitOk && c.exit_code == kExitOk) c.exit_code = r.run.exit_code;
+    c.variants.push_back(std::move(r));
+  }
+  const std::filesystem::path out = c.out_dir;
+  if (!write_file(out / "summary.json", summary_json(c, scenario) + "\n") ||
+      !write_file(out / "summary.csv", summary_csv(c))) {
+    c.exit_code = kExitIo;
+  }
+  return c;
+}
+
+int compare_command(const CompareOptions& options) {
+  const Scenario scenario = load_scenario(options.scenario, options.overrides);
+  if (!scenario.ok()) {
+    for (const auto& e : scenario.errors) std::cerr << e.str() << "\n";
+    std::cerr << "rigd compare: " << scenario.errors.size() << " configuration error"
+              << (scenario.errors.size() == 1 ? "" : "s") << "; nothing was started\n";
+    return kExitConfig;
+  }
+  const CompareResult c = run_compare(scenario, options);
+  if (!c.variants.empty()) {
+    std::cout << table(c, scenario);
+    std::cout << "  summary:   " << (std::filesystem::path(c.out_dir) / "summary.json").string()
+              << "\n  telemetry: " << c.out_dir << "/<variant>/telemetry.csv\n";
+  }
+  std::cout.flush();  // the plotting child writes to the same stdout
+  if (options.plots && !c.variants.empty()) make_plots(c.out_dir);
+  return c.exit_code;
+}
+
+}  // namespace rig::app
