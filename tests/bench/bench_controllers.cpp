@@ -1,0 +1,62 @@
+// Per-controller step time (the controller alone, no plant), target well under 10 us.
+// Created by the nlc/lsfi engineer with BM_Nlc_Step and BM_Lsfi_Step; BM_Tvcrc_Step and others
+// append here (one benchmark per controller, built from YAML through the factory as below).
+#include <benchmark/benchmark.h>
+
+#include <cmath>
+#include <memory>
+#include <string>
+
+#include "rig/config.hpp"
+#include "rig/control/factory.hpp"
+
+namespace {
+
+const std::string kModel =
+    "  area_m2: 5.08e-4\n  volume_b_m3: 40.48e-6\n  volume_t_m3: 34.42e-6\n"
+    "  bulk_modulus_Pa: 8.5e8\n  leakage_m3_per_s_Pa: 5.0e-13\n"
+    "  valve_coefficient_cm3_per_s_mA_sqrtMPa: 2.75\n  rated_current_mA: 62\n"
+    "  supply_Pa: 13.85e6\n  return_Pa: 0.101e6\n";
+
+void step_controller(benchmark::State& state, const std::string& yaml) {
+  auto doc = rig::config::load_text(yaml, "bench.yaml", {});
+  auto r = doc.root->child("controller");
+  auto c = rig::control::make(r, {});
+  if (!c) {
+    state.SkipWithError(rig::config::report(*doc.context).c_str());
+    return;
+  }
+  rig::ChannelSample y;
+  y.pressure_a_Pa = 8.0e6;
+  y.pressure_b_Pa = 6.0e6;
+  rig::ChannelReference ref;
+  c->reset(y);
+  rig::ChannelCommand out;
+  double t = 0.0;
+  for (auto _ : state) {
+    // Vary the state so no branch is predicted for free.
+    y.position_m = 1e-4 * std::sin(50.0 * t);
+    y.velocity_mps = 5e-3 * std::cos(50.0 * t);
+    ref.target = {1000.0 + 500.0 * std::sin(30.0 * t), 1.5e4 * std::cos(30.0 * t), 0.0, 0.0};
+    const rig::control::StepInput in{y, ref, t, 1e-3};
+    benchmark::DoNotOptimize(c->step(in, out));
+    benchmark::DoNotOptimize(out.valve_V);
+    t += 1e-3;
+  }
+}
+
+void BM_Nlc_Step(benchmark::State& state) {
+  step_controller(state, "controller:\n  type: nlc\n  k0: 750\n" + kModel);
+}
+void BM_Lsfi_Step(benchmark::State& state) {
+  step_controller(state,
+                  "controller:\n  type: lsfi\n  poles: [{re: -80}, {re: -160}, {re: -61, im: "
+                  "1716}]\n  mass_kg: 5.7\n  specimen_stiffness_N_per_m: 5e6\n" +
+                      kModel);
+}
+
+}  // namespace
+
+BENCHMARK(BM_Nlc_Step);
+BENCHMARK(BM_Lsfi_Step);
+BENCHMARK_MAIN();
