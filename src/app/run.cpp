@@ -37,7 +37,8 @@ std::vector<std::string> header_comments(const RigSetup& setup) {
 
 }  // namespace
 
-RunResult run_rig(RigSetup& setup, const ProgressFn& progress, const std::atomic<bool>* abort) {
+RunResult run_rig(RigSetup& setup, const ProgressFn& progress, const std::atomic<bool>* abort,
+                  const WarnFn& warn) {
   RunResult result;
   const std::filesystem::path out = setup.out_dir;
   result.telemetry_csv = out / "telemetry.csv";
@@ -75,18 +76,28 @@ RunResult run_rig(RigSetup& setup, const ProgressFn& progress, const std::atomic
   }
   rt::Loop loop(setup.loop, *clock, cycle);
 
+  std::atomic<bool> configured{false};
   std::atomic<bool> finished{false};
   SetupResult realtime = SetupResult::success();
   rt::RealtimeOutcome outcome;
   std::thread rt_thread([&] {
     // Virtual time runs flat out: taking SCHED_FIFO for it would starve the machine for nothing.
-    if (setup.clock == ClockKind::real_time)
+    if (setup.clock == ClockKind::real_time) {
       realtime = rt::apply_realtime(setup.loop.realtime, outcome);
+    }
+    configured.store(true, std::memory_order_release);  // outcome is final from here on
     if (realtime) loop.run();
     finished.store(true, std::memory_order_release);
   });
   const double total_s = setup.plan.duration_s + setup.plan.fade_s;
+  bool warned = false;
   while (!finished.load(std::memory_order_acquire)) {
+    if (!warned && configured.load(std::memory_order_acquire)) {
+      if (warn) {
+        for (const auto& w : outcome.warnings) warn(w);
+      }
+      warned = true;
+    }
     std::this_thread::sleep_for(std::chrono::milliseconds(100));
     if (abort != nullptr && abort->load()) loop.request_abort();
     if (progress) progress(loop.progress_t_s(), total_s);

@@ -43,8 +43,12 @@ struct RunResult {
 // Called about every 100 ms on the calling thread while the loop runs (for a status line).
 using ProgressFn = std::function<void(double t_s, double total_s)>;
 
+// Called once on the calling thread, as soon as the RT thread is set up, with each real-time
+// set-up warning (realtime: ignore), so the operator reads it before the run, not after.
+using WarnFn = std::function<void(const std::string&)>;
+
 // Runs `setup` (which must be ok()). `abort` may be set from a signal handler to stop early.
 RunResult run_rig(RigSetup& setup, const ProgressFn& progress = {},
-                  const std::atomic<bool>* abort = nullptr);
+                  const std::atomic<bool>* abort = nullptr, const WarnFn& warn = {});
 
 }  // namespace rig::app

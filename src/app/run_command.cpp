@@ -49,12 +49,15 @@ int run_command(const RunOptions& options) {
                  total, total > 0 ? 100.0 * t / total : 0.0);
     std::fflush(stderr);
   };
-  const RunResult result = run_rig(setup, progress, &g_abort);
+  const WarnFn warn = [&](const std::string& w) {
+    if (status_line) std::fprintf(stderr, "\r%*s\r", 80, "");
+    spdlog::warn("{}", w);
+  };
+  const RunResult result = run_rig(setup, progress, &g_abort, warn);
   if (status_line) std::fprintf(stderr, "\r%*s\r", 80, "");
   std::signal(SIGINT, SIG_DFL);
   std::signal(SIGTERM, SIG_DFL);
 
-  for (const auto& w : result.warnings) spdlog::warn("{}", w);
   if (!result.error.empty()) std::cerr << "rigd run: " << result.error << "\n";
   if (!result.channels.empty()) std::cout << summary_text(result, setup);
   return result.exit_code;
