@@ -28,8 +28,11 @@ Built build(const std::string& yaml, ChannelContext channel = {}) {
   return b;
 }
 
-TEST(ControllerFactory, ListsEveryRegisteredType) {
-  EXPECT_EQ(types(), (std::vector<std::string>{"pid", "open_loop"}));
+TEST(ControllerFactory, ListsEveryRegisteredTypeOnce) {
+  const auto t = types();
+  for (const char* expected : {"pid", "open_loop", "tvcrc", "nlc", "lsfi"}) {
+    EXPECT_EQ(std::count(t.begin(), t.end(), expected), 1) << expected;
+  }
 }
 
 TEST(ControllerFactory, BuildsPidFromItsYamlGains) {
@@ -62,7 +65,10 @@ TEST(ControllerFactory, RejectsUnknownTypeNamingTheChoicesAndPosition) {
   const config::Error& e = b.doc.context->errors.front();
   EXPECT_EQ(e.where, "test.yaml:2:9");
   EXPECT_EQ(e.key, "controller.type");
-  EXPECT_NE(e.message.find("expected one of {pid, open_loop}"), std::string::npos) << e.message;
+  EXPECT_NE(e.message.find("expected one of {"), std::string::npos) << e.message;
+  for (const auto& type : types()) {
+    EXPECT_NE(e.message.find(type), std::string::npos) << type << " missing in: " << e.message;
+  }
 }
 
 TEST(ControllerFactory, RejectsMissingType) {
