@@ -55,8 +55,18 @@ void BM_Lsfi_Step(benchmark::State& state) {
                       kModel);
 }
 
+void BM_Tvcrc_Step(benchmark::State& state) {
+  step_controller(
+      state,
+      "controller:\n  type: tvcrc\n  lambda1: 0.005\n  lambda2: 0.005\n"
+      "  model: {area_m2: 1.88e-3, total_volume_m3: 0.38e-3, bulk_modulus_Pa: 6.9e8,\n"
+      "          mass_kg: 500, viscous_Ns_per_m: 7500, sensor_stiffness_N_per_m: 5.0e5}\n"
+      "  valve: {rated_flow_L_per_min: 38, rated_drop_Pa: 7.0e6, supply_Pa: 8.0e6}\n");
+}
+
 }  // namespace
 
 BENCHMARK(BM_Nlc_Step);
 BENCHMARK(BM_Lsfi_Step);
+BENCHMARK(BM_Tvcrc_Step);
 BENCHMARK_MAIN();
