@@ -7,9 +7,26 @@ namespace rig::app {
 
 namespace {
 
+// A folder name for a variant: lower-case letters and digits joined by '-'. Signs and percent
+// are spelled out, so "C_v +25 %" and "C_v -25 %" stay apart.
 std::string slug_of(const std::string& name) {
+  std::string words;
+  for (std::size_t i = 0; i < name.size(); ++i) {
+    const char c = name[i];
+    const bool before_digit =
+        i + 1 < name.size() && std::isdigit(static_cast<unsigned char>(name[i + 1]));
+    if (c == '+') {
+      words += " plus ";
+    } else if (c == '-' && before_digit) {
+      words += " minus ";
+    } else if (c == '%') {
+      words += " pct ";
+    } else {
+      words += c;
+    }
+  }
   std::string slug;
-  for (char c : name) {
+  for (char c : words) {
     const auto u = static_cast<unsigned char>(c);
     if (std::isalnum(u)) {
       slug += static_cast<char>(std::tolower(u));
