@@ -6,6 +6,7 @@ rig: ../paper004.yaml
 duration_s: 1.0
 set:
   - "channels.0.reference.tau_s=0.002"
+analysis: step
 variants:
   - name: NLC k0=750
     controller: {type: nlc, k0: 750, area_m2: 5.08e-4, volume_b_m3: 40.48e-6, volume_t_m3: 34.42e-6, leakage_m3_per_s_Pa: 5.0e-13, valve_coefficient_cm3_per_s_mA_sqrtMPa: 2.75, rated_current_mA: 62, supply_Pa: 13.85e6, return_Pa: 0.101e6, bulk_modulus_Pa: 8.5e8}

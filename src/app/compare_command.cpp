@@ -7,6 +7,8 @@
 #include <iostream>
 
 #include "app/exit_codes.hpp"
+#include "app/telemetry_csv.hpp"
+#include "rt/cycle.hpp"
 #include "telemetry/columns.hpp"
 #include "telemetry/json_writer.hpp"
 
@@ -45,9 +47,17 @@ std::string summary_json(const CompareResult& c, const Scenario& s) {
         .field("cycles", v.run.stats.cycles)
         .field("dropped_records", v.run.dropped_records)
         .field("fault", fault_name(v.run))
-        .field("telemetry", v.slug + "/telemetry.csv")
-        .field("scenario", s.title)
-        .end_object();
+        .field("telemetry", v.slug + "/telemetry.csv");
+    if (v.step.valid) {
+      j.key("step")
+          .begin_object()
+          .field("rise_s", v.step.rise_s)
+          .field("overshoot_pct", v.step.overshoot_pct)
+          .field("settling_s", v.step.settling_s)
+          .field("final_error", v.step.final_error)
+          .end_object();
+    }
+    j.field("scenario", s.title).end_object();
   }
   j.end_array();
   return j.str();
@@ -91,6 +101,22 @@ std::string table(const CompareResult& c, const Scenario& s) {
                   v.run.trip.code == safety::FaultCode::none ? "-" : fault_name(v.run).c_str());
     out += line;
   }
+  if (s.step_analysis) {
+    std::snprintf(line, sizeof line, "\n  %-*s %10s %11s %11s %12s\n", width, "step response",
+                  "rise 10-90", "overshoot", "settle 2 %", "final error");
+    out += line;
+    for (const auto& v : c.variants) {
+      if (!v.step.valid) {
+        std::snprintf(line, sizeof line, "  %-*s %10s\n", width, v.variant.c_str(), "no step");
+      } else {
+        std::snprintf(line, sizeof line, "  %-*s %7.1f ms %9.1f %% %8.1f ms %10.4g %s\n", width,
+                      v.variant.c_str(), 1e3 * v.step.rise_s, v.step.overshoot_pct,
+                      1e3 * v.step.settling_s, v.step.final_error,
+                      telemetry::unit_of(v.run.channels.front().controlled));
+      }
+      out += line;
+    }
+  }
   if (!c.variants.empty()) {
     const auto& w = c.variants.front().run.channels.front().window;
     std::snprintf(line, sizeof line, "\n  metrics window %.2f..%.2f s%s\n", w.start_s,
@@ -99,6 +125,25 @@ std::string table(const CompareResult& c, const Scenario& s) {
     out += line;
   }
   return out;
+}
+
+// Step figures of channel 0 over the test phase proper (state running, before the fade-out).
+telemetry::StepResponse step_of(const RunResult& r) {
+  const auto& ch = r.channels.front();
+  const std::string unit = telemetry::unit_of(ch.controlled);
+  const std::string measured =
+      ch.controlled == ControlledVariable::force ? "force_N" : "position_m";
+  const auto cols = read_telemetry_columns(
+      r.telemetry_csv, {"t_s", "state", ch.name + ".reference_" + unit, ch.name + "." + measured});
+  if (!cols) return {};
+  std::vector<double> t, ref, y;
+  for (std::size_t i = 0; i < (*cols)[0].size(); ++i) {
+    if ((*cols)[1][i] != static_cast<double>(rt::Phase::running)) continue;
+    t.push_back((*cols)[0][i]);
+    ref.push_back((*cols)[2][i]);
+    y.push_back((*cols)[3][i]);
+  }
+  return telemetry::analyse_step(t, ref, y);
 }
 
 bool write_file(const std::filesystem::path& path, const std::string& text) {
@@ -176,13 +221,14 @@ CompareResult run_compare(const Scenario& scenario, const CompareOptions& option
       return c;
     }
     if (!options.quiet) std::cerr << "  running " << v.name << " ...\n";
-    VariantResult r{v.name, v.slug, run_rig(setup)};
+    VariantResult r{v.name, v.slug, run_rig(setup), {}};
     if (r.run.channels.empty()) {
       c.exit_code = r.run.exit_code;
       std::cerr << "rigd compare: variant '" << v.name << "': " << r.run.error << "\n";
       return c;
     }
     if (r.run.exit_code != kExitOk && c.exit_code == kExitOk) c.exit_code = r.run.exit_code;
+    if (scenario.step_analysis) r.step = step_of(r.run);
     c.variants.push_back(std::move(r));
   }
   const std::filesystem::path out = c.out_dir;

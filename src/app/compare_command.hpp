@@ -9,6 +9,7 @@
 
 #include "app/run.hpp"
 #include "app/scenario.hpp"
+#include "telemetry/step_response.hpp"
 
 namespace rig::app {
 
@@ -24,6 +25,7 @@ struct VariantResult {
   std::string variant;
   std::string slug;
   RunResult run;
+  telemetry::StepResponse step;  // valid only with `analysis: step`
 };
 
 struct CompareResult {

@@ -79,6 +79,7 @@ Scenario load_scenario(const std::string& file, const std::vector<std::string>& 
     common.push_back("run.duration_s=" + std::to_string(d));
   }
   for (auto& set : read_sets(root)) common.push_back(std::move(set));
+  s.step_analysis = root.choice<bool>("analysis", {{"none", false}, {"step", true}}, false);
 
   auto variants = root.list("variants", 1, 64);
   for (auto& vr : variants) {

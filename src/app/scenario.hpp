@@ -6,6 +6,7 @@
 //   rig: ../sim.yaml                      # base rig config, relative to this file
 //   duration_s: 10                        # optional: run.duration_s for every variant
 //   set: ["key.path=value", ...]          # optional: overrides for every variant
+//   analysis: step                        # optional: also rise time, overshoot, settling
 //   variants:                             # the paper's controller first, then its baselines
 //     - name: TVCRC with DOs
 //       controller: {type: tvcrc, ...}    # optional: replaces channels[0].controller
@@ -32,6 +33,7 @@ struct Scenario {
   std::string title;
   std::string rig_file;  // resolved against the scenario's folder
   std::vector<Variant> variants;
+  bool step_analysis = false;
   std::vector<config::Error> errors;  // of the scenario file itself and of every variant's rig
   [[nodiscard]] bool ok() const noexcept { return errors.empty(); }
 };

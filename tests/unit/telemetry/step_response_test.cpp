@@ -55,6 +55,22 @@ TEST(StepResponse, SecondOrderOvershootMatchesTheDampingFormula) {
   EXPECT_NEAR(s.final_error, 0.0, 1e-3);
 }
 
+TEST(StepResponse, PulseIsAnalysedUpToWhereTheReferenceLeavesItsTop) {
+  const double tau = 0.02;
+  auto rec = step_record(3000.0, [&](double x) { return 1.0 - std::exp(-x / tau); });
+  for (std::size_t i = 0; i < rec.t.size(); ++i) {
+    if (rec.t[i] > 1.5) {
+      rec.r[i] = 100.0;  // back down: the fall must not count as overshoot or settling
+      rec.y[i] = 100.0 - 500.0;
+    }
+  }
+  const auto s = analyse_step(rec.t, rec.r, rec.y);
+  ASSERT_TRUE(s.valid);
+  EXPECT_NEAR(s.rise_s, tau * std::log(9.0), 2e-4);
+  EXPECT_DOUBLE_EQ(s.overshoot_pct, 0.0);
+  EXPECT_NEAR(s.settling_s, tau * std::log(50.0), 2e-4);
+}
+
 TEST(StepResponse, NoStepNoFigures) {
   const auto rec = step_record(0.0, [](double) { return 0.0; });
   EXPECT_FALSE(analyse_step(rec.t, rec.r, rec.y).valid);
