@@ -21,6 +21,12 @@ rt::Channel read_channel(config::Reader& r, std::size_t index, const rt::LoopCon
   c.valve_limit_V = r.number("valve_limit_V", Range::open_closed(0.0, 10.0), 10.0);
   if (auto f = r.optional_child("velocity_filter")) {
     c.velocity_filter = estimate::read_filter_config(*f);
+    // The filter is discretised at the loop period; above Nyquist it has no meaning.
+    const double nyquist_Hz = 0.5 / loop.period_s;
+    if (c.velocity_filter.cutoff_Hz >= nyquist_Hz) {
+      f->error("cutoff_Hz",
+               "must be below the loop's Nyquist frequency " + std::to_string(nyquist_Hz) + " Hz");
+    }
   }
   {
     auto ref = r.child("reference");

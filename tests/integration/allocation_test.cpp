@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include "app/rig_setup.hpp"
+#include "app/scenario.hpp"
 #include "rt/clock.hpp"
 #include "rt/cycle.hpp"
 #include "support/allocation_counter.hpp"
@@ -14,8 +15,7 @@
 namespace rig {
 namespace {
 
-long allocations_over_cycles(const std::vector<std::string>& overrides, int cycles) {
-  app::RigSetup setup = app::load_rig(RIG_SOURCE_DIR "/config/sim.yaml", overrides);
+long allocations_over_cycles(app::RigSetup setup, int cycles) {
   EXPECT_TRUE(setup.ok()) << (setup.errors.empty() ? "" : setup.errors.front().str());
   if (!setup.ok()) return -1;
   EXPECT_TRUE(setup.backend->open().ok);
@@ -26,6 +26,7 @@ long allocations_over_cycles(const std::vector<std::string>& overrides, int cycl
   const auto csv = std::filesystem::temp_directory_path() / "rigd_alloc_test.csv";
   EXPECT_TRUE(writer.start(csv, {}).ok);
 
+  setup.plan.duration_s = 1e6;  // steady state: no fade-out within the counted cycles
   rt::Cycle cycle(*setup.backend, setup.channels, &writer, setup.plan,
                   {telemetry::Window{0.0, 1e9, false}});
   cycle.arm(0.0);
@@ -48,7 +49,21 @@ long allocations_over_cycles(const std::vector<std::string>& overrides, int cycl
 }
 
 TEST(RealTimePath, FullCycleAllocatesNothingInSteadyState) {
-  EXPECT_EQ(allocations_over_cycles({"run.duration_s=20"}, 10000), 0);
+  EXPECT_EQ(allocations_over_cycles(app::load_rig(RIG_SOURCE_DIR "/config/sim.yaml", {}), 10000),
+            0);
+}
+
+// Every controller of the shipped scenarios, in its scenario's own rig, through the full cycle.
+TEST(RealTimePath, EveryShippedControllerAllocatesNothingInSteadyState) {
+  for (const char* name : {"paper000-case1", "paper000-experiment", "paper004-step"}) {
+    const app::Scenario s =
+        app::load_scenario(std::string(RIG_SOURCE_DIR "/config/scenarios/") + name + ".yaml");
+    ASSERT_TRUE(s.ok()) << name << ": " << s.errors.front().str();
+    for (const auto& v : s.variants) {
+      EXPECT_EQ(allocations_over_cycles(app::variant_setup(s, v), 5000), 0)
+          << name << " / " << v.name;
+    }
+  }
 }
 
 TEST(RealTimePath, CountingReallyCountsAllocations) {

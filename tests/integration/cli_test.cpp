@@ -104,3 +104,17 @@ TEST(Cli, EmbeddedDefaultRunsCleanWithoutAConfigFile) {
 
 }  // namespace
 }  // namespace rig::app
+
+namespace rig::app {
+namespace {
+
+TEST(Cli, VelocityFilterAboveNyquistIsAConfigErrorNotACrash) {
+  ::testing::internal::CaptureStderr();
+  const int code = rigd({"run", "--quiet", "--set", "channels.0.velocity_filter.cutoff_Hz=600"});
+  const std::string err = ::testing::internal::GetCapturedStderr();
+  EXPECT_EQ(code, kExitConfig);
+  EXPECT_NE(err.find("--set channels.0.velocity_filter.cutoff_Hz=600"), std::string::npos) << err;
+}
+
+}  // namespace
+}  // namespace rig::app
