@@ -6,6 +6,7 @@
 #include <filesystem>
 
 #include "app/rig_setup.hpp"
+#include "app/scenario.hpp"
 #include "rt/clock.hpp"
 #include "rt/cycle.hpp"
 #include "telemetry/columns.hpp"
@@ -13,10 +14,8 @@
 
 namespace {
 
-void run_cycles(benchmark::State& state, const std::vector<std::string>& overrides) {
-  auto sets = overrides;
-  sets.push_back("run.duration_s=100000");
-  rig::app::RigSetup setup = rig::app::load_rig(RIG_SOURCE_DIR "/config/sim.yaml", sets);
+void run_setup(benchmark::State& state, rig::app::RigSetup setup) {
+  setup.plan.duration_s = 1e6;  // steady state, no fade-out
   if (!setup.ok()) {
     state.SkipWithError(setup.errors.front().str().c_str());
     return;
@@ -42,8 +41,33 @@ void run_cycles(benchmark::State& state, const std::vector<std::string>& overrid
   state.counters["faulted"] = cycle.interlock().faulted() ? 1.0 : 0.0;
 }
 
+void run_cycles(benchmark::State& state, const std::vector<std::string>& overrides) {
+  run_setup(state, rig::app::load_rig(RIG_SOURCE_DIR "/config/sim.yaml", overrides));
+}
+
+// A variant of a shipped scenario, on its own rig.
+void run_scenario_variant(benchmark::State& state, const char* scenario, std::size_t variant) {
+  const auto s = rig::app::load_scenario(std::string(RIG_SOURCE_DIR "/config/scenarios/") +
+                                         scenario + ".yaml");
+  if (!s.ok() || variant >= s.variants.size()) {
+    state.SkipWithError("scenario does not load");
+    return;
+  }
+  state.SetLabel(s.variants[variant].name);
+  run_setup(state, rig::app::variant_setup(s, s.variants[variant]));
+}
+
 void BM_FullCycle_Pid(benchmark::State& state) {
   run_cycles(state, {});
+}
+void BM_FullCycle_Tvcrc(benchmark::State& state) {
+  run_scenario_variant(state, "paper000-case1", 0);
+}
+void BM_FullCycle_Nlc_Paper004Rig(benchmark::State& state) {
+  run_scenario_variant(state, "paper004-step", 0);
+}
+void BM_FullCycle_Lsfi_Paper004Rig(benchmark::State& state) {
+  run_scenario_variant(state, "paper004-step", 2);
 }
 void BM_FullCycle_OpenLoop(benchmark::State& state) {
   run_cycles(state,
@@ -56,4 +80,7 @@ void BM_FullCycle_OpenLoop(benchmark::State& state) {
 
 BENCHMARK(BM_FullCycle_Pid)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_FullCycle_OpenLoop)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_FullCycle_Tvcrc)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_FullCycle_Nlc_Paper004Rig)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_FullCycle_Lsfi_Paper004Rig)->Unit(benchmark::kMicrosecond);
 BENCHMARK_MAIN();
