@@ -1,0 +1,97 @@
+// The shipped paper scenarios keep the papers' orderings on our plant (closed loops against
+// error bounds, not golden numbers): paper 000 Table 2 / Table 5 (TVCRC with DOs clearly better
+// than without, PI worst in the experiment) and paper 004's step figures (rise time falls as k0
+// rises; a C_L mismatch leaves a steady-state error).
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <filesystem>
+
+#include "app/compare_command.hpp"
+#include "app/exit_codes.hpp"
+#include "app/telemetry_csv.hpp"
+
+namespace rig::app {
+namespace {
+
+CompareResult run(const std::string& name) {
+  const Scenario s = load_scenario(RIG_SOURCE_DIR "/config/scenarios/" + name + ".yaml");
+  EXPECT_TRUE(s.ok()) << (s.errors.empty() ? "" : s.errors.front().str());
+  CompareOptions options;
+  options.quiet = true;
+  options.out_dir = (std::filesystem::temp_directory_path() / ("rigd_paper_" + name)).string();
+  CompareResult c = run_compare(s, options);
+  EXPECT_EQ(c.exit_code, kExitOk) << name;
+  for (const auto& v : c.variants) EXPECT_EQ(v.run.dropped_records, 0u) << v.variant;
+  return c;
+}
+
+double rmse(const CompareResult& c, std::size_t i) {
+  return c.variants.at(i).run.channels.at(0).metrics.rmse;
+}
+double pe(const CompareResult& c, std::size_t i) {
+  return c.variants.at(i).run.channels.at(0).metrics.pe;
+}
+
+// |z1| must never reach the barrier k_b(t) in a shipped scenario: the controller latches
+// constraint_violated in its telemetry when it does.
+void expect_constraint_held(const VariantResult& v) {
+  const auto cols = read_telemetry_columns(v.run.telemetry_csv,
+                                           {"force.constraint_violated", "force.z1_over_kb"});
+  ASSERT_TRUE(cols) << v.variant;
+  EXPECT_EQ(*std::max_element((*cols)[0].begin(), (*cols)[0].end()), 0.0) << v.variant;
+  for (double ratio : (*cols)[1]) ASSERT_LT(std::abs(ratio), 1.0) << v.variant;
+}
+
+class Paper000 : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(Paper000, TvcrcWithObserversIsClearlyBetterThanWithout) {
+  const CompareResult c = run(GetParam());
+  ASSERT_GE(c.variants.size(), 2u);
+  EXPECT_EQ(c.variants[0].variant, "TVCRC with DOs");
+  EXPECT_EQ(c.variants[1].variant, "TVCRC without DOs");
+  EXPECT_LT(rmse(c, 0), rmse(c, 1) / 2.0);
+  EXPECT_LT(pe(c, 0), pe(c, 1));
+  for (std::size_t i = 0; i < 2; ++i) expect_constraint_held(c.variants[i]);
+  if (c.variants.size() == 3) {  // the experiment's PI baseline comes last and does worst
+    EXPECT_EQ(c.variants[2].run.channels[0].controller, "pid");
+    EXPECT_GT(rmse(c, 2), rmse(c, 1));
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Scenarios, Paper000,
+                         ::testing::Values("paper000-case1", "paper000-case2", "paper000-case3",
+                                           "paper000-experiment"));
+
+TEST(Paper004, RiseTimeFallsAsK0Rises) {
+  const CompareResult c = run("paper004-k0-sweep");
+  std::vector<std::pair<double, double>> k0_rise;  // the variants are named "NLC k0=<k0>"
+  for (const auto& v : c.variants) {
+    ASSERT_TRUE(v.step.valid) << v.variant;
+    k0_rise.emplace_back(std::stod(v.variant.substr(v.variant.find('=') + 1)), v.step.rise_s);
+  }
+  std::sort(k0_rise.begin(), k0_rise.end());
+  ASSERT_GE(k0_rise.size(), 3u);
+  for (std::size_t i = 1; i < k0_rise.size(); ++i) {
+    EXPECT_LE(k0_rise[i].second, k0_rise[i - 1].second) << "k0 " << k0_rise[i].first;
+  }
+  EXPECT_LT(k0_rise.back().second, k0_rise.front().second);
+}
+
+TEST(Paper004, LeakageMismatchLeavesASteadyStateError) {
+  const CompareResult c = run("paper004-robustness");
+  const auto step_of = [&](const std::string& name) {
+    for (const auto& v : c.variants) {
+      if (v.variant == name) return v.step;
+    }
+    ADD_FAILURE() << "no variant " << name;
+    return telemetry::StepResponse{};
+  };
+  const auto nominal = step_of("NLC nominal");
+  const auto leaky = step_of("C_L x3");
+  ASSERT_TRUE(nominal.valid && leaky.valid);
+  EXPECT_GT(std::abs(leaky.final_error), 10.0 * std::abs(nominal.final_error));
+}
+
+}  // namespace
+}  // namespace rig::app
