@@ -23,11 +23,8 @@ struct Entry {
 };
 
 constexpr std::array kRegistry{
-    Entry{"pid", &make_pid},
-    Entry{"open_loop", &make_open_loop},
-    Entry{"nlc", &make_nlc},
-    Entry{"lsfi", &make_lsfi},
-    Entry{"tvcrc", &make_tvcrc},
+    Entry{"pid", &make_pid},   Entry{"open_loop", &make_open_loop}, Entry{"nlc", &make_nlc},
+    Entry{"lsfi", &make_lsfi}, Entry{"tvcrc", &make_tvcrc},
 };
 
 std::string expected_types() {
