@@ -8,7 +8,15 @@
 # - rated drop: US valves quoted in gpm are rated at 1000 psi = 6.9 MPa total drop.
 #   (Table 1's C_v = 2.75 cm^3/(s mA MPa^0.5) is per mA of coil current, which the paper does
 #   not give a rated value for, so the rated flow sets K instead.)
-# - specimen 5e6 N/m: a metallic fatigue specimen with grips, stiffer than the oil (k_h below).
+# - specimen 5e6 N/m, 300 N s/m: our choice; the paper's specimen is neoprene rubber (Section 4)
+#   and gives no stiffness. It is SOFTER than the oil column (k_s = 0.42 k_h), and this is what
+#   makes the NLC overshoot here (issue 3): the NLC cancels -k_h v in f_F (eq. 12), so with
+#   F = k_s x that term is k_h/k_s = 2.4 x dF/dt, and the 30 Hz velocity estimate's ~10 ms lag
+#   leaves a cancellation error of up to 1.3 x the reference's peak dF/dt (2 ms tanh step). The
+#   unmodelled 100 Hz spool (the paper ignores spool dynamics) adds the rest: with k_s = 2e8
+#   the NLC overshoots 20/46/98 % at k0 = 250/750/1500 with this valve, 2/2/0 % at 2 kHz.
+#   The specimen mode (sqrt(k_s/m_p) = 149 Hz, zeta 0.056) rings the load cell on fast steps even
+#   when F_p is tracked ideally (25 % vs 6 % in F_p, tau_s 2 ms; none at tau_s 5 ms).
 # - friction: Coulomb 30 N / breakaway 45 N, viscous 300 N s/m (0.4 % of 7 kN stall force).
 #
 # k_h = 8.5e8 * (5.08e-4)^2 * (1/40.48e-6 + 1/34.42e-6) = 1.18e7 N/m;

@@ -1,6 +1,9 @@
 # Paper 004 Fig. 6: the NLC tuned by its single gain k0.
 # Same tanh pulse as paper004-step.yaml but tau_s = 2 ms, nearer the paper's step, so k0 (not the
 # reference) sets the rise.
+# On this rig every k0 overshoots ~20-35 % (the paper: none below 1500): see the specimen note in
+# config/rigs/paper004.yaml. The NLC law itself is exact: on a stiff specimen with a 2 kHz valve
+# it tracks this step with <= 2 % overshoot at every k0.
 scenario: "paper 004 Fig. 6: NLC k0 sweep on a 3 kN tanh step"
 rig: ../paper004.yaml
 duration_s: 1.0
