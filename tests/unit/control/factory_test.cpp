@@ -9,24 +9,14 @@
 #include <numbers>
 #include <string>
 
+#include "build_controller.hpp"
 #include "unit/control/loop_fixture.hpp"
 
 namespace rig::control {
 namespace {
 
-struct Built {
-  config::Document doc;
-  std::unique_ptr<Controller> controller;
-  [[nodiscard]] std::string errors() const { return config::report(*doc.context); }
-};
-
-Built build(const std::string& yaml, ChannelContext channel = {}) {
-  Built b{config::load_text(yaml, "test.yaml", {}), nullptr};
-  if (!b.doc.root) return b;
-  config::Reader controller = b.doc.root->child("controller");
-  b.controller = make(controller, channel);
-  return b;
-}
+using testing::build;
+using testing::Built;
 
 TEST(ControllerFactory, ListsEveryRegisteredTypeOnce) {
   const auto t = types();

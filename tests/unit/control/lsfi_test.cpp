@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "build_controller.hpp"
 #include "rig/control/factory.hpp"
 #include "unit/control/loop_fixture.hpp"
 
@@ -42,19 +43,8 @@ std::string lsfi_yaml(const std::string& extra) {
          extra;
 }
 
-struct Built {
-  config::Document doc;
-  std::unique_ptr<Controller> controller;
-  [[nodiscard]] std::string errors() const { return config::report(*doc.context); }
-};
-
-Built build(const std::string& yaml) {
-  Built b{config::load_text(yaml, "test.yaml", {}), nullptr};
-  if (!b.doc.root) return b;
-  config::Reader r = b.doc.root->child("controller");
-  b.controller = make(r, ChannelContext{});
-  return b;
-}
+using testing::build;
+using testing::Built;
 
 // Hand Jacobian of (31), (32), (11) and z' = F - F_d at rest under F0 (x0 = F0/k_s, u0 holds
 // p_L0 = F0/A against leakage). With inv = 1/V_b(x) + 1/V_t(x) and D = p_S - p_R:

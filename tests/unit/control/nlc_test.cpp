@@ -9,6 +9,7 @@
 #include <cmath>
 #include <string>
 
+#include "build_controller.hpp"
 #include "rig/control/factory.hpp"
 #include "unit/control/loop_fixture.hpp"
 
@@ -34,19 +35,8 @@ std::string nlc_yaml(const std::string& extra) {
          extra;
 }
 
-struct Built {
-  config::Document doc;
-  std::unique_ptr<Controller> controller;
-  [[nodiscard]] std::string errors() const { return config::report(*doc.context); }
-};
-
-Built build(const std::string& yaml) {
-  Built b{config::load_text(yaml, "test.yaml", {}), nullptr};
-  if (!b.doc.root) return b;
-  config::Reader r = b.doc.root->child("controller");
-  b.controller = make(r, ChannelContext{});
-  return b;
-}
+using testing::build;
+using testing::Built;
 
 // Eq. (18) in the paper's units: x in cm, v in cm/s, p in MPa, areas in cm^2, volumes in cm^3,
 // beta in MPa, C_v in cm^3/(s mA MPa^0.5), C_L in cm^3/(s MPa); forces in N = MPa * mm^2, so

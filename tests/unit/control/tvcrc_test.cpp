@@ -10,6 +10,7 @@
 #include <numbers>
 #include <string>
 
+#include "build_controller.hpp"
 #include "rig/control/factory.hpp"
 #include "unit/control/loop_fixture.hpp"
 
@@ -417,17 +418,8 @@ constexpr const char* kYaml =
     "  valve: {rated_flow_L_per_min: 38, rated_drop_Pa: 7e6, supply_Pa: 8e6}\n"
     "  barrier: {kc_N: 2000, kc_ripple_N: 100}\n";
 
-struct Built {
-  config::Document doc;
-  std::unique_ptr<Controller> controller;
-};
-
-Built build(const std::string& yaml, ChannelContext channel = {}) {
-  Built b{config::load_text(yaml, "test.yaml", {}), nullptr};
-  config::Reader r = b.doc.root->child("controller");
-  b.controller = make(r, channel);
-  return b;
-}
+using testing::build;
+using testing::Built;
 
 TEST(TvcrcConfig, FactoryBuildsItFromYaml) {
   const Built b = build(kYaml);
