@@ -49,10 +49,12 @@
 // positively. They are taken along the desired motion instead: with F_L = k_s (x_p - x_far),
 // x_d = x_far + F_L,d / k_s, so x_d''' = r.far_end.d3 + F_L,d''' / k_s and, with the smoothed
 // friction F_f = B v + F_c tanh(v / v_s), dF_f/dt = (B + F_c / v_s sech^2(v_d / v_s)) a_d.
-// Stability caveat (Routh on m s^3 + c s^2 + k_s s + k1 k_s, with F_p tracked ideally): F_L is
-// reached through the lightly damped specimen mode, so k1 < c / m_p (c = specimen damping +
-// viscous friction, ~105 1/s on config/rigs/paper004.yaml); this is why the paper does not
-// pursue the variant.
+// Stability: a Routh check on m s^3 + c s^2 + k_s s + k1 k_s (F_p tracked ideally, F_L reached
+// through the specimen mode) suggests k1 < c / m_p (~105 1/s on config/rigs/paper004.yaml).
+// That bound is conservative: the pressure loop does not track ideally and the specimen's
+// damping, friction and the oil column add phase margin; on the sim the variant tracks a 5 Hz
+// sine stably at k1 = 750 (tests/integration/nlc_load_force_test.cpp). The paper does not pursue
+// the variant experimentally.
 
 #include <array>
 #include <memory>
