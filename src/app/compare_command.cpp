@@ -47,6 +47,7 @@ std::string summary_json(const CompareResult& c, const Scenario& s) {
         .field("cycles", v.run.stats.cycles)
         .field("dropped_records", v.run.dropped_records)
         .field("fault", fault_name(v.run))
+        .field("warning", v.run.channels.front().warning)
         .field("telemetry", v.slug + "/telemetry.csv");
     if (v.step.valid) {
       j.key("step")
@@ -100,6 +101,11 @@ std::string table(const CompareResult& c, const Scenario& s) {
                   static_cast<unsigned long long>(v.run.dropped_records),
                   v.run.trip.code == safety::FaultCode::none ? "-" : fault_name(v.run).c_str());
     out += line;
+  }
+  for (const auto& v : c.variants) {
+    for (const auto& ch : v.run.channels) {
+      if (!ch.warning.empty()) out += "  WARNING " + v.variant + ": " + ch.warning + "\n";
+    }
   }
   if (s.step_analysis) {
     std::snprintf(line, sizeof line, "\n  %-*s %10s %11s %11s %12s\n", width, "step response",

@@ -35,6 +35,9 @@ telemetry::RunReport make_report(const RunResult& r, const RigSetup& setup) {
                  {"period_s", std::to_string(setup.loop.period_s)},
                  {"skipped_ticks", std::to_string(r.stats.skipped_ticks)},
                  {"records_written", std::to_string(r.records_written)}};
+  for (const auto& c : r.channels) {
+    if (!c.warning.empty()) report.info.emplace_back("warning." + c.name, c.warning);
+  }
   return report;
 }
 

@@ -122,7 +122,8 @@ RunResult run_rig(RigSetup& setup, const ProgressFn& progress, const std::atomic
   for (std::size_t i = 0; i < setup.channels.size(); ++i) {
     const auto& c = setup.channels[i];
     result.channels.push_back({c.name, std::string(c.controller->type()), c.controlled,
-                               cycle.metrics(i).result(), cycle.metrics(i).window()});
+                               cycle.metrics(i).result(), cycle.metrics(i).window(),
+                               std::string(c.controller->latched_warning())});
   }
 
   if (result.trip.code == safety::FaultCode::hal_read ||

@@ -23,6 +23,7 @@ struct ChannelResult {
   ControlledVariable controlled = ControlledVariable::force;
   telemetry::Metrics metrics;
   telemetry::Window window;
+  std::string warning;  // the controller's latched warning, empty if none
 };
 
 struct RunResult {

@@ -49,6 +49,10 @@ std::string summary_text(const RunResult& r, const RigSetup& setup) {
       static_cast<unsigned long long>(r.dropped_records));
   s += histogram_line("latency_us", r.stats.latency_us);
   s += histogram_line("compute_us", r.stats.compute_us);
+  for (const auto& c : r.channels) {
+    if (!c.warning.empty())
+      s += "WARNING channel " + c.name + " (" + c.controller + "): " + c.warning + "\n";
+  }
   if (r.trip.code == safety::FaultCode::none) {
     s += "faults: none; outputs safe\n";
   } else {

@@ -85,6 +85,9 @@ class Tvcrc final : public Controller {
   void internals(std::span<double> out) const noexcept override;
 
   [[nodiscard]] bool constraint_violated() const noexcept { return violated_; }
+  [[nodiscard]] std::string_view latched_warning() const noexcept override {
+    return violated_ ? "|z1| reached the barrier k_b(t): the output constraint did not hold" : "";
+  }
   [[nodiscard]] double d1_hat() const noexcept { return d1_hat_; }  // m/s^2
   [[nodiscard]] double d2_hat() const noexcept { return d2_hat_; }  // Pa/s
   [[nodiscard]] const TvcrcConfig& config() const noexcept { return c_; }

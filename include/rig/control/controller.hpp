@@ -43,6 +43,11 @@ class Controller {
   }
   // RT. Copies the current internal signals, in internal_names() order, into `out`.
   virtual void internals(std::span<double> out) const noexcept { (void)out; }
+
+  // A condition the controller latched during the run that the operator must hear about even
+  // though it is not a fault (e.g. a barrier-Lyapunov constraint reached); empty if none. Read
+  // after the run; cleared by reset().
+  [[nodiscard]] virtual std::string_view latched_warning() const noexcept { return {}; }
 };
 
 }  // namespace rig::control
