@@ -6,6 +6,8 @@
 #include <array>
 #include <string_view>
 
+#include "control/aprise.hpp"
+#include "control/arc.hpp"
 #include "control/lsfi.hpp"
 #include "control/nlc.hpp"
 #include "control/open_loop.hpp"
@@ -23,8 +25,14 @@ struct Entry {
 };
 
 constexpr std::array kRegistry{
-    Entry{"pid", &make_pid},   Entry{"open_loop", &make_open_loop}, Entry{"nlc", &make_nlc},
-    Entry{"lsfi", &make_lsfi}, Entry{"tvcrc", &make_tvcrc},
+    Entry{"pid", &make_pid},
+    Entry{"open_loop", &make_open_loop},
+    Entry{"nlc", &make_nlc},
+    Entry{"lsfi", &make_lsfi},
+    Entry{"tvcrc", &make_tvcrc},
+    Entry{"aprise", &make_aprise},
+    Entry{"arc", &make_arc},
+    Entry{"flc", &make_flc},
 };
 
 std::string expected_types() {
