@@ -6,6 +6,7 @@
 #include <array>
 #include <string_view>
 
+#include "control/adaptive_nn.hpp"
 #include "control/aprise.hpp"
 #include "control/arc.hpp"
 #include "control/lsfi.hpp"
@@ -33,6 +34,7 @@ constexpr std::array kRegistry{
     Entry{"aprise", &make_aprise},
     Entry{"arc", &make_arc},
     Entry{"flc", &make_flc},
+    Entry{"adaptive_nn", &make_adaptive_nn},
 };
 
 std::string expected_types() {
