@@ -93,5 +93,33 @@ TEST(Paper004, LeakageMismatchLeavesASteadyStateError) {
   EXPECT_GT(std::abs(leaky.final_error), 10.0 * std::abs(nominal.final_error));
 }
 
+// Paper 003: the adaptive NN keeps all three errors far inside their barriers, and on this rig
+// it does NOT beat the PID with velocity feed-forward: both sit on the ~650 N floor of a 125 Hz
+// oscillation the far-end motion excites through the rig's Stribeck friction (see
+// config/scenarios/paper003-large-load.yaml). Asserted as found: the NN within 15 % of the PID.
+class Paper003 : public ::testing::TestWithParam<std::pair<const char*, double>> {};
+
+TEST_P(Paper003, AdaptiveNnHoldsItsBarriersAndTracksLikeTheVelocityFeedForwardPid) {
+  const auto [name, amplitude_N] = GetParam();
+  const CompareResult c = run(name);
+  ASSERT_EQ(c.variants.size(), 2u);
+  EXPECT_EQ(c.variants[0].run.channels[0].controller, "adaptive_nn");
+  EXPECT_EQ(c.variants[1].run.channels[0].controller, "pid");
+  const auto cols = read_telemetry_columns(
+      c.variants[0].run.telemetry_csv,
+      {"force.constraint_violated", "force.z1_over_kb", "force.z2_over_kb", "force.z3_over_kb"});
+  ASSERT_TRUE(cols);
+  EXPECT_EQ(*std::max_element((*cols)[0].begin(), (*cols)[0].end()), 0.0);
+  for (std::size_t i = 1; i < cols->size(); ++i) {
+    for (double ratio : (*cols)[i]) ASSERT_LT(std::abs(ratio), 0.5) << "z" << i;
+  }
+  for (std::size_t i = 0; i < 2; ++i) EXPECT_LT(rmse(c, i), 0.01 * amplitude_N) << i;
+  EXPECT_LT(rmse(c, 0), 1.15 * rmse(c, 1));
+}
+
+INSTANTIATE_TEST_SUITE_P(Scenarios, Paper003,
+                         ::testing::Values(std::pair{"paper003-large-load", 200e3},
+                                           std::pair{"paper003-small-load", 100e3}));
+
 }  // namespace
 }  // namespace rig::app
