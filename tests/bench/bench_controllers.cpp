@@ -66,7 +66,33 @@ void BM_Tvcrc_Step(benchmark::State& state) {
 
 }  // namespace
 
+// Paper 003's adaptive NN with sec. 4.1's sizes (2-, 7- and 9-input networks, one neuron each).
+void BM_AdaptiveNn_Step(benchmark::State& state) {
+  const std::string kb =
+      "{base: 400, transient: 100, transient_rate_per_s: 2, "
+      "ripples: [{amplitude: 10, radps: 0.785}]}";
+  step_controller(
+      state,
+      "controller:\n  type: adaptive_nn\n  k: [100, 300, 400]\n  coupling: 0.3\n"
+      "  o: [0.35, 0.3, 0.4]\n  gamma: [0.3, 0.3, 0.3]\n  a: [0.3, 0.5, 0.4]\n"
+      "  f_gain: 2.5\n  gamma_gain: 1.5\n"
+      "  initial_weights: {w1: 1.16, v1: [0.2, 0.2], w2: 0.6, "
+      "v2: [0.2, -0.15, 0.1, 0.1, 0.0001, 0.3, -0.002], w3: 0.91, "
+      "v3: [0.2, -0.15, 0.1, 0.1, 0.0001, 0.3, -0.002, 0.0002, 0.0002]}\n"
+      "  bounds: {kb1: " +
+          kb +
+          ", kb2: {base: 0.5, transient: 1, transient_rate_per_s: 5}, "
+          "kb3: " +
+          kb +
+          "}\n"
+          "  model: {area_a_m2: 0.095115, area_b_m2: 0.069668, volume_a_m3: 0.035290, "
+          "volume_b_m3: 0.026384, bulk_modulus_Pa: 6.9e8, mass_kg: 300, viscous_Ns_per_m: 2000, "
+          "stiffness_N_per_m: 1.0e8, coulomb_N: 2000}\n"
+          "  valve: {rated_flow_L_per_min: 100, rated_drop_Pa: 7.0e6, supply_Pa: 21.0e6}\n");
+}
+
 BENCHMARK(BM_Nlc_Step);
 BENCHMARK(BM_Lsfi_Step);
 BENCHMARK(BM_Tvcrc_Step);
+BENCHMARK(BM_AdaptiveNn_Step);
 BENCHMARK_MAIN();
