@@ -74,6 +74,7 @@ void Aprise::reset(const ChannelSample& y) noexcept {
   theta_ = p_.theta0;
   psi_ = p_.psi0;
   rise_V_ = 0.0;
+  prev_far_d3_ = 0.0;
   internals_.fill(0.0);
 }
 
@@ -81,26 +82,33 @@ StepStatus Aprise::step(const StepInput& in, ChannelCommand& out) noexcept {
   const ChannelReference& r = in.r;
   const double force = in.y.force_N;
   if (!in.y.valid(Signal::force) || !std::isfinite(force) || !std::isfinite(r.target.value) ||
-      !std::isfinite(r.target.d1) || !std::isfinite(r.target.d2) || !std::isfinite(r.far_end.d1) ||
-      !std::isfinite(r.far_end.d2) || !std::isfinite(r.far_end.d3)) {
+      !std::isfinite(r.target.d1) || !std::isfinite(r.target.d2) || !std::isfinite(r.target.d3) ||
+      !std::isfinite(r.far_end.d1) || !std::isfinite(r.far_end.d2) ||
+      !std::isfinite(r.far_end.d3)) {
     return StepStatus::error;
   }
   const double z1 = force - r.target.value;
   const Theta reg = varphi(r);
-  const Theta reg_dot = varphi_dot(r);
   FourierVector phi;
   FourierVector phi_dot;
-  p_.fourier.evaluate(in.t_s, phi, phi_dot);
+  FourierVector phi_ddot;
+  p_.fourier.evaluate(in.t_s, phi, phi_dot, phi_ddot);
+  // The adaptation regressors w = varphi', phi' and their derivatives (see header). The fourth
+  // derivative of y_d is the backward difference of the analytic y_d''' (noise-free); 0 on the
+  // first step.
+  const Theta w_theta = varphi_dot(r);
+  const double y4 = first_ ? 0.0 : (r.far_end.d3 - prev_far_d3_) / in.dt_s;
+  const Theta dw_theta(r.target.d3, r.target.d2, r.far_end.d3, y4);
 
-  // Eq. (18): integrand (varphi' - k1 varphi) z1, trapezoidal; S projected (see header).
-  const Theta theta_integrand = (reg_dot - p_.k1 * reg) * z1;
-  const FourierVector psi_integrand = (phi_dot - p_.k1 * phi) * z1;
+  // Eq. (18): integrand (w' - k1 w) z1, trapezoidal; S projected (see header).
+  const Theta theta_integrand = (dw_theta - p_.k1 * w_theta) * z1;
+  const FourierVector psi_integrand = (phi_ddot - p_.k1 * phi_dot) * z1;
   Theta s_theta;
   FourierVector s_psi;
   if (first_) {
-    // The boundary term Gamma varphi(0) z1(0) makes theta^(0) the configured start.
-    s_theta = p_.theta0 + p_.gamma_theta.cwiseProduct(reg) * z1;
-    s_psi = p_.psi0 + p_.gamma_psi.cwiseProduct(phi) * z1;
+    // The boundary term Gamma w(0) z1(0) makes theta^(0) the configured start.
+    s_theta = p_.theta0 + p_.gamma_theta.cwiseProduct(w_theta) * z1;
+    s_psi = p_.psi0 + p_.gamma_psi.cwiseProduct(phi_dot) * z1;
   } else {
     const double half_dt = 0.5 * in.dt_s;
     s_theta =
@@ -109,8 +117,8 @@ StepStatus Aprise::step(const StepInput& in, ChannelCommand& out) noexcept {
   }
   s_theta = p_.theta_box.clamp(s_theta);
   s_psi = p_.psi_box.clamp(s_psi);
-  const Theta theta = p_.theta_box.clamp(s_theta - p_.gamma_theta.cwiseProduct(reg) * z1);
-  const FourierVector psi = p_.psi_box.clamp(s_psi - p_.gamma_psi.cwiseProduct(phi) * z1);
+  const Theta theta = p_.theta_box.clamp(s_theta - p_.gamma_theta.cwiseProduct(w_theta) * z1);
+  const FourierVector psi = p_.psi_box.clamp(s_psi - p_.gamma_psi.cwiseProduct(phi_dot) * z1);
 
   // Eq. (16).
   const double u_a = theta.dot(reg) + psi.dot(phi);
@@ -125,6 +133,7 @@ StepStatus Aprise::step(const StepInput& in, ChannelCommand& out) noexcept {
   s_psi_ = s_psi;
   prev_theta_integrand_ = theta_integrand;
   prev_psi_integrand_ = psi_integrand;
+  prev_far_d3_ = r.far_end.d3;
   theta_ = theta;
   psi_ = psi;
   rise_V_ = rise;

@@ -32,24 +32,34 @@
 // rather than the odd robust term the proof needs (Lemma 1 bounds r (Delta' - beta sgn z1)
 // using |sgn| = 1 with the sign of z1). We use the standard sgn with sgn(0) = 0.
 //
-// Adaptation. Gradient laws from V = theta1 r^2 / 2 + theta~^T Gamma^-1 theta~ / 2 + ...:
-//   theta^' = -Gamma_theta varphi r,   psi^' = -Gamma_psi phi r                          (16)
-// r holds the unmeasurable z1'; integrating by parts (varphi, phi are known analytically):
-//   theta^(t) = theta^(0) - Gamma_theta [varphi z1]_0^t
-//               + Gamma_theta int_0^t (varphi' - k1 varphi) z1 dv                          (18)
-// and the same for psi with phi. Two corrections to (18) as printed: (i) the boundary term at
-// t = 0, Gamma varphi(0) z1(0), which (18) drops (the estimate would jump at arming whenever
-// z1(0) != 0); (ii) (18)'s psi line uses phi', phi'' — the law of a phi' r gradient, which
-// contradicts (16) and, for a sine regressor, cannot converge: r ~ phi^T psi~ / kr at these
-// frequencies, and the average of phi' phi^T over a period is skew-symmetric per harmonic, so
-// phi' r only rotates each (A_n, B_n) pair. With phi, psi_1 still never moves when
-// Gamma_psi,1 = 0, as the paper's Fig. 6 remark says.
+// Adaptation. (16) prints theta^' = -Gamma_theta varphi r, psi^' = -Gamma_psi phi r, but (18)'s
+// psi line integrates -Gamma_psi phi' r, and the paper's remark that psi_1 never moves (Fig. 6)
+// only holds with phi' (phi'_1 = 0). phi' is the right regressor for a RISE loop: the proof
+// works with the differentiated error dynamics (20), theta1 r' = theta~^T varphi' + psi~^T phi'
+// + ... - kr r - beta sgn(z1), so at the test frequencies (omega << kr / theta1)
+// r ~ (theta~^T varphi' + psi~^T phi') / kr: r is in phase with the regressor's derivative, not
+// with the regressor (the RISE integral removes one power of s). A gradient on phi r correlates
+// signals 90 degrees apart and only rotates each (A_n, B_n) pair (on the 0.1 Hz scenario the
+// estimates wandered and mean|e| was 7x larger); phi' r converges. So both vectors use the
+// derivative regressors, as the RISE adaptive feed-forward of Patre et al. does:
+//   theta^' = -Gamma_theta varphi' r,   psi^' = -Gamma_psi phi' r
+// and, r holding the unmeasurable z1', we integrate by parts (w = varphi' or phi', known
+// analytically with its derivative w'):
+//   theta^(t) = theta^(0) - Gamma [w z1]_0^t + Gamma int_0^t (w' - k1 w) z1 dv              (18)
+// which is (18)'s psi line exactly, and its theta line with varphi -> varphi'. (18) as printed
+// drops the boundary term Gamma w(0) z1(0) (the estimate would jump at arming when z1(0) != 0);
+// we keep it. For theta, w' = [x1d''', x1d'', yd''', yd^(4)]: r.target.d3, and yd^(4) as the
+// backward difference of the analytic r.far_end.d3.
+// The term -Gamma w z1 puts an instantaneous feedback -w^T Gamma w z1 into u_a (the
+// max|...Gamma...| terms of k3 in Theorem 1, eq. (24)): with the paper's Gamma_theta2 = 2e-10
+// it is 2e-10 x1d'^2 = 5e-4 V/N at 0.1 Hz and 0.2 V/N at 1 Hz, far above kr; the scenarios use
+// 2e-12 (config/scenarios/paper001-0.1hz.yaml says why).
 // Discretisation: trapezoidal rule for the integral, z1 and the regressors sampled each step.
 //
 // Projection of an integral-form law. The differential Proj cannot be applied (r is unknown).
-// We keep S(t) = theta^(0) + Gamma varphi(0) z1(0) + Gamma int (varphi' - k1 varphi) z1 — the
-// integrator — inside the box (conditional integration: it stops where it would leave), and
-// use the projected estimate theta^ = clamp(S - Gamma varphi z1) in u_a. While the estimates
+// We keep S(t) = theta^(0) + Gamma w(0) z1(0) + Gamma int (w' - k1 w) z1 — the integrator —
+// inside the box (conditional integration: it stops where it would leave), and use the
+// projected estimate theta^ = clamp(S - Gamma w z1) in u_a. While the estimates
 // are interior this is (18) exactly, so the paper's Lyapunov argument holds verbatim there;
 // on a bound, clamping onto a box that contains theta never increases any |theta~_i|, so the
 // terms theta~^T varphi stay bounded by the box size, but the cross term in V' is no longer
@@ -111,6 +121,7 @@ class Aprise final : public Controller {
   FourierVector s_psi_;
   Theta prev_theta_integrand_;  // (varphi' - k1 varphi) z1 at the previous step
   FourierVector prev_psi_integrand_;
+  double prev_far_d3_ = 0.0;
   Theta theta_;
   FourierVector psi_;
   double rise_V_ = 0.0;  // int (k1 kr z1 + beta sgn z1), so u_s2 = -rise_V_

@@ -17,10 +17,13 @@ struct FourierRegressor {
   int harmonics = 2;       // m
   double omega_radps = 0;  // w = 2 pi / T
 
-  // phi(t) and phi'(t). Component 0 is the constant A_0/2 term, whose derivative is 0.
-  void evaluate(double t_s, FourierVector& phi, FourierVector& dphi) const noexcept {
+  // phi(t), phi'(t) and phi''(t). Component 0 is the constant A_0/2 term, whose derivatives
+  // are 0.
+  void evaluate(double t_s, FourierVector& phi, FourierVector& dphi,
+                FourierVector& ddphi) const noexcept {
     phi.setZero();
     dphi.setZero();
+    ddphi.setZero();
     phi(0) = 1.0;
     for (int n = 1; n <= harmonics; ++n) {
       const double w = n * omega_radps;
@@ -30,6 +33,8 @@ struct FourierRegressor {
       phi(2 * n) = s;
       dphi(2 * n - 1) = -w * s;
       dphi(2 * n) = w * c;
+      ddphi(2 * n - 1) = -w * w * c;
+      ddphi(2 * n) = -w * w * s;
     }
   }
 };

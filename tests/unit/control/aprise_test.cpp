@@ -1,5 +1,5 @@
 // aprise (paper 001 sec. III): the control law (16) against a hand evaluation, the integral
-// adaptation (18) against the differential law (16) integrated by RK4, projection under
+// adaptation (18) against the differential law integrated by RK4, projection under
 // adversarial errors, the RISE sign term, and YAML errors.
 #include "control/aprise.hpp"
 
@@ -45,7 +45,7 @@ struct Trajectory {
 
   static void apply(testing::Loop& loop, double t) {
     loop.t_s = t;
-    loop.r.target = {x1d(t), dx1d(t), ddx1d(t), 0.0};
+    loop.r.target = {x1d(t), dx1d(t), ddx1d(t), -8000.0 * std::cos(2.0 * t)};
     loop.r.far_end = {y(t), dy(t), ddy(t), dddy(t)};
     loop.y.force_N = x1d(t) + z1(t);
   }
@@ -93,19 +93,19 @@ TEST(Aprise, IntegralAdaptationEqualsTheDifferentialLawIntegrated) {
     ASSERT_EQ(c.step({loop.y, loop.r, loop.t_s, loop.dt_s}, loop.out), StepStatus::ok);
   }
 
-  // Differential form: theta^' = -Gamma varphi r, psi^' = -Gamma phi r, r = z1' + k1 z1.
+  // Differential form: theta^' = -Gamma varphi' r, psi^' = -Gamma phi' r, r = z1' + k1 z1.
   using V9 = Eigen::Matrix<double, 9, 1>;
   const Eigen::Vector4d gt(1e-13, 1e-11, 2, 1e-2);
   const Eigen::Matrix<double, 5, 1> gp =
       (Eigen::Matrix<double, 5, 1>() << 1e-4, 2e-4, 3e-4, 1e-4, 2e-4).finished();
   const auto rate = [&](double t) {
     const double r = Trajectory::dz1(t) + 1.5 * Trajectory::z1(t);
-    const Eigen::Vector4d reg(Trajectory::dx1d(t), Trajectory::x1d(t), Trajectory::dy(t),
-                              Trajectory::ddy(t));
-    const Eigen::Matrix<double, 5, 1> phi(1.0, std::cos(2 * t), std::sin(2 * t), std::cos(4 * t),
-                                          std::sin(4 * t));
+    const Eigen::Vector4d w(Trajectory::ddx1d(t), Trajectory::dx1d(t), Trajectory::ddy(t),
+                            Trajectory::dddy(t));
+    const Eigen::Matrix<double, 5, 1> dphi(0.0, -2 * std::sin(2 * t), 2 * std::cos(2 * t),
+                                           -4 * std::sin(4 * t), 4 * std::cos(4 * t));
     V9 d;
-    d << -gt.cwiseProduct(reg) * r, -gp.cwiseProduct(phi) * r;
+    d << -gt.cwiseProduct(w) * r, -gp.cwiseProduct(dphi) * r;
     return d;
   };
   V9 x;
@@ -119,9 +119,12 @@ TEST(Aprise, IntegralAdaptationEqualsTheDifferentialLawIntegrated) {
   for (int i = 0; i < 4; ++i) {
     const double moved = std::abs(x(i) - Eigen::Vector4d(5e-7, 1e-5, 20, 1e-3)(i));
     ASSERT_GT(moved, 1e-3 * std::abs(x(i))) << "theta" << i << " barely moves: weak test";
-    EXPECT_NEAR(c.theta()(i), x(i), 1e-5 * moved + 1e-15) << "theta" << i;
+    // 1e-4 of the change: the y_d fourth derivative is a backward difference, O(T).
+    EXPECT_NEAR(c.theta()(i), x(i), 1e-4 * moved) << "theta" << i;
   }
   for (int i = 0; i < 5; ++i) EXPECT_NEAR(c.psi()(i), x(4 + i), 1e-5) << "psi" << i;
+  EXPECT_EQ(c.psi()(0), 0.0);  // phi'_1 = 0: psi_1 never moves (the paper's Fig. 6 remark)
+  EXPECT_GT(c.psi().cwiseAbs().maxCoeff(), 1e-2) << "psi barely moves: weak test";
 }
 
 TEST(Aprise, ProjectionKeepsEstimatesInsideBoundsUnderAdversarialErrors) {
