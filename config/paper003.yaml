@@ -42,7 +42,7 @@ channels:
     # k1..k3 are not given in the paper: chosen here, the force-loop pole k1 = 100 1/s and the
     # inner loops 3x and 4x faster (RMSE flat within 10 % for k1 60-200, k2 150-600, k3 200-
     # 600). coupling 0.3 scales the BLF cross-term cancellations (adaptive_nn_law.hpp: the full
-    # term limit-cycles this rig's valve; 0.1: +6 % RMSE, 1: 4.5x).
+    # term limit-cycles this rig's valve: RMSE 5.8 kN at 1, 1.3 kN at 0, 661 N at 0.3).
     controller:
       type: adaptive_nn
       force_unit_N: 1000

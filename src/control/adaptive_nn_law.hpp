@@ -51,9 +51,10 @@
 // cancellation in step 3, nu2 (k_b3^2 - z3^2) z2 ~ z2 k_b3^2 / (m k_b2^2), is a feedback of
 // 2.1e6 kN/s per m/s of velocity error (k_b3 = 400 kN against k_b2 = 0.5 m/s): 7000 times
 // the oil column's own k_h = 3e5 kN/m. Through the 80 Hz valve and the 30 Hz velocity estimate
-// that limit-cycles at ~70 Hz with the valve rail to rail (paper003 large load: RMSE 4.7 kN,
-// 0.1: 0.86 kN, 0: 1.75 kN). The BLF proof needs the exact cancellation only to make V_3'
-// sign-definite; a fraction of it is damping on z2, which is why 0.1 beats 0.
+// that limit-cycles at ~70 Hz with the valve rail to rail. Large-load RMSE with k = [100, 300,
+// 400]: coupling 1: 5.8 kN, 0.3: 661 N, 0.1: 702 N, 0: 1.3 kN. The BLF proof needs the exact
+// cancellation only to make V_3' sign-definite; a fraction of it is damping on z2, which is why 0.1
+// beats 0.
 //
 // NN inputs (sec. 3; section 4's V_hat(0) have 2, 7 and 9 rows for 2, 6 and 8 listed inputs,
 // so zbar_2 and zbar_3 carry a trailing bias input 1, Lewis' convention, and zbar_1 none):
