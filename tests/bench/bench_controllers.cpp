@@ -64,6 +64,18 @@ void BM_Tvcrc_Step(benchmark::State& state) {
       "  valve: {rated_flow_L_per_min: 38, rated_drop_Pa: 7.0e6, supply_Pa: 8.0e6}\n");
 }
 
+void BM_Aprise_Step(benchmark::State& state) {
+  step_controller(state,
+                  "controller:\n  type: aprise\n  period_s: 2.001\n  harmonics: 2\n"
+                  "  gamma_theta: [5e-15, 2e-12, 1e-2, 1e-5]\n"
+                  "  gamma_psi: [0, 1e-4, 1e-4, 1e-4, 1e-4]\n");
+}
+void BM_Arc_Step(benchmark::State& state) {
+  step_controller(state,
+                  "controller:\n  type: arc\n  gamma: [5e-15, 2e-10, 1e-2, 1e-5]\n"
+                  "  theta0: [4e-7, 5e-6, 15, 4e-4]\n");
+}
+
 }  // namespace
 
 // Paper 003's adaptive NN with sec. 4.1's sizes (2-, 7- and 9-input networks, one neuron each).
@@ -95,4 +107,6 @@ BENCHMARK(BM_Nlc_Step);
 BENCHMARK(BM_Lsfi_Step);
 BENCHMARK(BM_Tvcrc_Step);
 BENCHMARK(BM_AdaptiveNn_Step);
+BENCHMARK(BM_Aprise_Step);
+BENCHMARK(BM_Arc_Step);
 BENCHMARK_MAIN();
