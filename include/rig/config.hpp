@@ -57,11 +57,26 @@ struct OverrideOrigin {
   std::string file;
 };
 
+// An override of a key inside an included file (`plant: rigs/paper000.yaml`): it waits until
+// child_or_file loads that file at `prefix`, then applies `rest` to it.
+struct DeferredOverride {
+  std::string prefix;  // normalised path of the key that names the file
+  std::string rest;    // path inside the file
+  YAML::Node value;
+  std::string origin;
+  bool applied = false;
+};
+
 // State shared by all readers of one load: the error list and the overrides.
 struct LoadContext {
   std::vector<Error> errors;
   std::vector<OverrideOrigin> overrides;
+  std::vector<DeferredOverride> deferred;
 };
+
+// After reading: an override into a key that named no included file reached nothing. Reports
+// each as an error (call once, when the whole document has been read).
+void report_unapplied_overrides(LoadContext& ctx);
 
 class Reader {
  public:

@@ -94,6 +94,7 @@ RigSetup finish(config::Document doc, std::string source) {
   RigSetup setup;
   setup.source = std::move(source);
   if (doc.root) read_root(*doc.root, setup);
+  config::report_unapplied_overrides(*doc.context);
   setup.errors = doc.context->errors;
   return setup;
 }

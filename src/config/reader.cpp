@@ -332,6 +332,11 @@ void register_embedded_file(const std::string& name, std::string text) {
   embedded_files()[name] = std::move(text);
 }
 
+namespace {
+bool put(YAML::Node root, const std::string& path, const YAML::Node& value,
+         const std::string& origin, LoadContext& ctx);
+}  // namespace
+
 Reader Reader::child_or_file(std::string_view key) {
   const YAML::Node& map = node_;
   if (!has(key) || !map[std::string(key)].IsScalar()) return child(key);
@@ -343,6 +348,14 @@ Reader Reader::child_or_file(std::string_view key) {
     YAML::Node loaded =
         embedded != embedded_files().end() ? YAML::Load(embedded->second) : YAML::LoadFile(target);
     if (!loaded.IsMap()) fail(key, "file " + target + " does not hold a YAML map");
+    if (loaded.IsMap()) {
+      const std::string here = normalise_path(key_path(key));
+      for (auto& d : ctx_->deferred) {
+        if (d.applied || d.prefix != here) continue;
+        d.applied = true;
+        (void)put(loaded, d.rest, d.value, d.origin, *ctx_);
+      }
+    }
     Reader r(loaded.IsMap() ? loaded : YAML::Node(YAML::NodeType::Map), target, key_path(key),
              ctx_);
     r.silent_ = silent_ || !loaded.IsMap();
@@ -394,6 +407,16 @@ bool put(YAML::Node root, const std::string& path, const YAML::Node& value,
         cur[parts[i]] = YAML::Node(YAML::NodeType::Map);
       }
       next.reset(cur[parts[i]]);
+      if (next.IsScalar()) {
+        // Perhaps the name of an included file: apply the rest when it is loaded.
+        std::string prefix, rest;
+        for (std::size_t k = 0; k < parts.size(); ++k) {
+          std::string& part = k <= i ? prefix : rest;
+          part += (part.empty() ? "" : ".") + parts[k];
+        }
+        ctx.deferred.push_back({prefix, rest, value, origin, false});
+        return true;
+      }
     } else {
       ctx.errors.push_back({origin, path, "'" + parts[i] + "' is not a map or a list"});
       return false;
@@ -480,6 +503,15 @@ Document load(const std::string& file, const std::vector<std::string>& overrides
 Document load_text(const std::string& text, const std::string& name,
                    const std::vector<std::string>& overrides) {
   return finish_load([&] { return YAML::Load(text); }, name, overrides, {});
+}
+
+void report_unapplied_overrides(LoadContext& ctx) {
+  for (auto& d : ctx.deferred) {
+    if (d.applied) continue;
+    d.applied = true;
+    ctx.errors.push_back({d.origin, d.prefix + "." + d.rest,
+                          "'" + d.prefix + "' is a value, not a map or an included file"});
+  }
 }
 
 std::string report(const LoadContext& ctx) {

@@ -221,3 +221,32 @@ TEST(ConfigReader, NodeOverrideErrorsPointIntoTheFileTheSubtreeCameFrom) {
 
 }  // namespace
 }  // namespace rig::config
+
+namespace rig::config {
+namespace {
+
+TEST(ConfigReader, OverrideReachesIntoAnIncludedFile) {
+  register_embedded_file("<embedded>/valve.yaml", "bandwidth_Hz: 120\nrated_V: 10\n");
+  auto doc = load_text("valve: valve.yaml\n", "<embedded>/rig.yaml", {"valve.bandwidth_Hz=40"});
+  ASSERT_TRUE(doc.root);
+  auto valve = doc.root->child_or_file("valve");
+  EXPECT_DOUBLE_EQ(valve.number("bandwidth_Hz", Range::positive()), 40.0);
+  EXPECT_DOUBLE_EQ(valve.number("rated_V", Range::positive()), 10.0);
+  valve.done();
+  doc.root->done();
+  report_unapplied_overrides(*doc.context);
+  EXPECT_TRUE(doc.context->errors.empty()) << report(*doc.context);
+}
+
+TEST(ConfigReader, OverrideBelowAPlainValueIsAnError) {
+  auto doc = load_text("clock: virtual\n", "rig.yaml", {"clock.x=1"});
+  ASSERT_TRUE(doc.root);
+  (void)doc.root->text("clock");
+  doc.root->done();
+  report_unapplied_overrides(*doc.context);
+  ASSERT_EQ(doc.context->errors.size(), 1u);
+  EXPECT_EQ(doc.context->errors[0].where, "--set clock.x=1");
+}
+
+}  // namespace
+}  // namespace rig::config
