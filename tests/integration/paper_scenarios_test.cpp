@@ -122,5 +122,74 @@ INSTANTIATE_TEST_SUITE_P(Scenarios, Paper003,
                          ::testing::Values(std::pair{"paper003-large-load", 200e3},
                                            std::pair{"paper003-small-load", 100e3}));
 
+// Paper 001 Tables 2-4 on our plant, as found (config/scenarios/paper001-*.yaml): APRISE beats
+// FLC and VPID on M_e, mu and sigma at every frequency and ARC beats FLC on M_e and mu; APRISE
+// beats every variant on all three at 0.1 Hz and on mu at 1 Hz. Not reproduced: ARC has the
+// smaller M_e at 0.5 and 1 Hz (APRISE's spike where the valve reverses at the force peak, near
+// stall) and the smaller mu and sigma at 0.5 Hz; VPID, with the exact A/g synchronisation
+// gain, beats ARC and FLC at 0.1 Hz. APRISE's estimates stay in their bounds, and the learnt
+// feed-forward takes over the command from the RISE feedback (|u_s| / |u_a| falls).
+class Paper001 : public ::testing::TestWithParam<const char*> {};
+
+double mean_abs(const CompareResult& c, std::size_t i) {
+  return c.variants.at(i).run.channels.at(0).metrics.mean_abs;
+}
+double std_abs(const CompareResult& c, std::size_t i) {
+  return c.variants.at(i).run.channels.at(0).metrics.std_abs;
+}
+
+double rms(const std::vector<double>& v, std::size_t from, std::size_t to) {
+  double sum = 0.0;
+  for (std::size_t k = from; k < to; ++k) sum += v[k] * v[k];
+  return std::sqrt(sum / static_cast<double>(to - from));
+}
+
+TEST_P(Paper001, ApriseBeatsFlcAndVpidAndItsEstimatesStayBounded) {
+  const std::string name = GetParam();
+  const CompareResult c = run(name);
+  ASSERT_EQ(c.variants.size(), 4u);
+  const char* types[] = {"aprise", "arc", "flc", "pid"};
+  for (std::size_t i = 0; i < 4; ++i) EXPECT_EQ(c.variants[i].run.channels[0].controller, types[i]);
+  for (std::size_t baseline : {2u, 3u}) {
+    EXPECT_LT(pe(c, 0), pe(c, baseline)) << baseline;
+    EXPECT_LT(mean_abs(c, 0), mean_abs(c, baseline)) << baseline;
+    EXPECT_LT(std_abs(c, 0), std_abs(c, baseline)) << baseline;
+  }
+  EXPECT_LT(pe(c, 1), pe(c, 2));
+  EXPECT_LT(mean_abs(c, 1), mean_abs(c, 2));
+  if (name == "paper001-0.1hz") {
+    for (std::size_t other = 1; other < 4; ++other) {
+      EXPECT_LT(pe(c, 0), pe(c, other)) << other;
+      EXPECT_LT(mean_abs(c, 0), mean_abs(c, other)) << other;
+      EXPECT_LT(std_abs(c, 0), std_abs(c, other)) << other;
+    }
+  }
+  if (name == "paper001-1hz") {
+    EXPECT_LT(mean_abs(c, 0), mean_abs(c, 1));
+  }
+
+  const auto cols = read_telemetry_columns(
+      c.variants[0].run.telemetry_csv,
+      {"force.theta1", "force.theta2", "force.theta3", "force.theta4", "force.ua_V", "force.us_V"});
+  ASSERT_TRUE(cols);
+  const double hi[] = {2e-6, 4e-5, 52.0, 0.01};  // the scenarios' theta_max; theta_min = 0
+  for (std::size_t i = 0; i < 4; ++i) {
+    for (double v : (*cols)[i]) {
+      ASSERT_GE(v, 0.0) << "theta" << i + 1;
+      ASSERT_LE(v, hi[i]) << "theta" << i + 1;
+    }
+  }
+  // The first fifth of the run against the last quarter before the 0.5 s fade.
+  const std::size_t n = (*cols)[4].size();
+  const std::size_t fifth = n / 5, late_from = 3 * n / 4, late_to = n - n / 100;
+  const double early = rms((*cols)[5], 0, fifth) / rms((*cols)[4], 0, fifth);
+  const double late = rms((*cols)[5], late_from, late_to) / rms((*cols)[4], late_from, late_to);
+  EXPECT_LT(late, 0.7 * early);
+  EXPECT_LT(late, 0.6);
+}
+
+INSTANTIATE_TEST_SUITE_P(Scenarios, Paper001,
+                         ::testing::Values("paper001-0.1hz", "paper001-0.5hz", "paper001-1hz"));
+
 }  // namespace
 }  // namespace rig::app
