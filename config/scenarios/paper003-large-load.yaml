@@ -13,13 +13,13 @@
 # slightly worse; neither reaches a BLF bound. The floor is not the controllers': a 125 Hz
 # oscillation of ~700 N the far-end motion excites through the rig's Stribeck friction (static
 # 3 kN > Coulomb 2 kN, config/rigs/paper003.yaml: our choice, not Table 2's); with static_N =
-# coulomb_N the NN gets 49 N and the PID 113 N.
+# coulomb_N the NN gets 49 N and the PID 113 N: the last two variants show it.
 scenario: "paper 003 sec. 4.1: large load, 200 kN 0.125 Hz sine, far end at 0.01 m/s"
 rig: ../paper003.yaml
 duration_s: 32
 variants:
   - name: Adaptive NN
-    controller:
+    controller: &adaptive_nn
       type: adaptive_nn
       force_unit_N: 1000
       k: [100, 300, 400]
@@ -45,4 +45,12 @@ variants:
               mass_kg: 300, viscous_Ns_per_m: 2000, stiffness_N_per_m: 1.0e8, coulomb_N: 2000}
       valve: {rated_flow_L_per_min: 100, rated_drop_Pa: 7.0e6, supply_Pa: 21.0e6, return_Pa: 1.0e5}
   - name: PID velocity FF
-    controller: {type: pid, kp: 3.6e-5, ki: 3.0e-3, kd: 1.0e-8, velocity_ff: 81}
+    controller: &pid_vff {type: pid, kp: 3.6e-5, ki: 3.0e-3, kd: 1.0e-8, velocity_ff: 81}
+  # The same pair without the rig's Stribeck peak (static = Coulomb friction): what is left when
+  # the friction-excited oscillation is gone.
+  - name: Adaptive NN, no Stribeck peak
+    controller: *adaptive_nn
+    set: ["hal.sim.channels.0.plant.mechanics.friction.static_N=2000"]
+  - name: PID velocity FF, no Stribeck peak
+    controller: *pid_vff
+    set: ["hal.sim.channels.0.plant.mechanics.friction.static_N=2000"]

@@ -103,7 +103,7 @@ class Paper003 : public ::testing::TestWithParam<std::pair<const char*, double>>
 TEST_P(Paper003, AdaptiveNnHoldsItsBarriersAndTracksLikeTheVelocityFeedForwardPid) {
   const auto [name, amplitude_N] = GetParam();
   const CompareResult c = run(name);
-  ASSERT_EQ(c.variants.size(), 2u);
+  ASSERT_GE(c.variants.size(), 2u);
   EXPECT_EQ(c.variants[0].run.channels[0].controller, "adaptive_nn");
   EXPECT_EQ(c.variants[1].run.channels[0].controller, "pid");
   const auto cols = read_telemetry_columns(
@@ -116,6 +116,13 @@ TEST_P(Paper003, AdaptiveNnHoldsItsBarriersAndTracksLikeTheVelocityFeedForwardPi
   }
   for (std::size_t i = 0; i < 2; ++i) EXPECT_LT(rmse(c, i), 0.01 * amplitude_N) << i;
   EXPECT_LT(rmse(c, 0), 1.25 * rmse(c, 1));
+  // The large-load scenario repeats the pair without the rig's Stribeck peak: with the
+  // friction-excited oscillation gone, the NN improves clearly on the PID, as the paper reports.
+  if (c.variants.size() == 4) {
+    EXPECT_EQ(c.variants[2].run.channels[0].controller, "adaptive_nn");
+    EXPECT_LT(rmse(c, 2), rmse(c, 3) / 1.5);
+    EXPECT_LT(rmse(c, 2), rmse(c, 0) / 5.0);
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(Scenarios, Paper003,
