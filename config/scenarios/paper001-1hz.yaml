@@ -9,8 +9,17 @@
 #   instantaneously (aprise.hpp), and 2e-10 x1d'^2 is 5e-4 V/N at 0.1 Hz (PE 531 N instead of
 #   44 N; with the undifferentiated regressor a 125 Hz limit cycle) and 0.2 V/N at 1 Hz.
 #   Scaling every rate to hold w^T Gamma w at its 0.1 Hz value was tried and learns too slowly
-#   (1 Hz mean|e| 1204 N). m = 2 harmonics of the reference period, theta^(0) = 0 (the
-#   paper's deliberately poor start), theta bounds [0, 0, 0, 0]..[2e-6, 4e-5, 52, 0.01]
+#   (1 Hz mean|e| 1204 N). m = 4 harmonics of the reference period, not the paper's m = 2
+#   (its psi has 5 entries): with m = 2 the error left in the window is purely the 3rd, 5th
+#   and 7th harmonics (0.5 Hz: 223, 182, 116 N; 1 Hz: 242, 226, 160 N by DFT), the odd
+#   distortion of the square-root valve law near stall (the flow gain changes ~5x where the
+#   valve reverses at the force peak), which no term of a 2-harmonic phi can cancel: it
+#   showed as PE spikes at the peaks (0.5 Hz PE 950 N against ARC's 359 N). Gamma_psi is
+#   not the cause: 1e-5 or 3e-5 made PE worse (976, 1005 N), 3e-4 better (671 N). m = 3
+#   gives 0.5 Hz PE 498 N, m = 4 301 N, m = 5 159 N; m = 7 goes unstable at 1 Hz (the
+#   resonant terms' high-frequency integral gain Gamma_psi sum (n w)^2 grows with m). Each
+#   added harmonic uses the printed rate 1e-4. theta^(0) = 0 (the paper's deliberately
+#   poor start), theta bounds [0, 0, 0, 0]..[2e-6, 4e-5, 52, 0.01]
 #   (ARC's, with theta3_min lowered to 0 so the zero start is admissible), psi in +/-5 V.
 # - ARC: the same bounds as the paper's ARC, Gamma as printed, k1 = 3.2e-4 V/N (the printed
 #   k1 = 1 would be 1 V/N: see arc.hpp), theta^(0) = [4e-7, 5e-6, 15, 4e-4] — "reasonable"
@@ -36,9 +45,9 @@ variants:
       kr: 3.2e-4
       beta: 0.01
       period_s: 2.001014
-      harmonics: 2
+      harmonics: 4
       gamma_theta: [5.0e-15, 2.0e-12, 1.0e-2, 1.0e-5]
-      gamma_psi: [0, 1.0e-4, 1.0e-4, 1.0e-4, 1.0e-4]
+      gamma_psi: [0, 1.0e-4, 1.0e-4, 1.0e-4, 1.0e-4, 1.0e-4, 1.0e-4, 1.0e-4, 1.0e-4]
       theta0: [0, 0, 0, 0]
       theta_min: [0, 0, 0, 0]
       theta_max: [2.0e-6, 4.0e-5, 52, 0.01]

@@ -53,11 +53,14 @@
 // The term -Gamma w z1 puts an instantaneous feedback -w^T Gamma w z1 into u_a (the
 // max|...Gamma...| terms of k3 in Theorem 1, eq. (24)): with the paper's Gamma_theta2 = 2e-10
 // it is 2e-10 x1d'^2 = 5e-4 V/N at 0.1 Hz and 0.2 V/N at 1 Hz, far above kr; the scenarios use
-// 2e-12 (config/scenarios/paper001-0.1hz.yaml says why). For psi with equal rates the term is
-// exactly -Gamma_psi sum_n (n w)^2 z1 (sin^2 + cos^2 = 1): a constant proportional gain that,
-// with the paper's 1e-4 and m = 2, is 4.9e-5 V/N at 0.314 rad/s but 1.2e-3 V/N at 1.57 and
-// 4.9e-3 V/N at 3.14 rad/s, i.e. 4-15x kr; it is what learns fast there, and it is also the
-// likely source of APRISE's error spikes where the valve reverses near stall (flow gain x5).
+// 2e-12 (config/scenarios/paper001-0.1hz.yaml says why). For psi with equal rates per (A_n, B_n)
+// pair the instantaneous term is -Gamma_psi phi^T phi' z1 = 0 (cos sin - sin cos); psi acts as
+// resonant filters u_n = -Gamma_psi (n w)^2 / (s^2 + (n w)^2) r, r = (s + k1) z1, which above
+// n w are an integral gain Gamma_psi sum_n (n w)^2 on z1: with the paper's 1e-4 and m = 2,
+// 4.9e-5 V/(N s) at 0.314 rad/s, 1.2e-3 at 1.57 and 4.9e-3 at 3.14 rad/s, 4-15x the RISE
+// integral's k1 kr. It is not the source of APRISE's error spikes at the force peaks near
+// stall: those are the 3rd-7th harmonics of the square-root valve law, beyond m = 2 (the
+// paper001 scenarios use m = 4 and give the evidence).
 // Discretisation: trapezoidal rule for the integral, z1 and the regressors sampled each step.
 //
 // Projection of an integral-form law. The differential Proj cannot be applied (r is unknown).

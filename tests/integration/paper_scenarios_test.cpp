@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <filesystem>
 
 #include "app/compare_command.hpp"
@@ -129,12 +130,12 @@ INSTANTIATE_TEST_SUITE_P(Scenarios, Paper003,
                          ::testing::Values(std::pair{"paper003-large-load", 200e3},
                                            std::pair{"paper003-small-load", 100e3}));
 
-// Paper 001 Tables 2-4 on our plant, as found (config/scenarios/paper001-*.yaml): APRISE beats
-// FLC and VPID on M_e, mu and sigma at every frequency and ARC beats FLC on M_e and mu; APRISE
-// beats every variant on all three at 0.1 Hz and on mu at 1 Hz. Not reproduced: ARC has the
-// smaller M_e at 0.5 and 1 Hz (APRISE's spike where the valve reverses at the force peak, near
-// stall) and the smaller mu and sigma at 0.5 Hz; VPID, with the exact A/g synchronisation
-// gain, beats ARC and FLC at 0.1 Hz. APRISE's estimates stay in their bounds, and the learnt
+// Paper 001 Tables 2-4 on our plant (config/scenarios/paper001-*.yaml, APRISE with m = 4
+// harmonics: the scenarios say why). Each index's full ranking, as found; the paper's
+// APRISE < ARC < FLC < VPID holds on M_e, mu and sigma at 1 Hz, and APRISE beats every
+// variant on all three at every frequency. Not reproduced: at 0.1 Hz VPID (with the exact A/g
+// synchronisation gain) beats ARC and FLC, and FLC has a smaller sigma than ARC; at 0.5 Hz VPID
+// beats FLC on M_e and mu. APRISE's estimates stay in their bounds, and the learnt
 // feed-forward takes over the command from the RISE feedback (|u_s| / |u_a| falls).
 class Paper001 : public ::testing::TestWithParam<const char*> {};
 
@@ -151,29 +152,49 @@ double rms(const std::vector<double>& v, std::size_t from, std::size_t to) {
   return std::sqrt(sum / static_cast<double>(to - from));
 }
 
-TEST_P(Paper001, ApriseBeatsFlcAndVpidAndItsEstimatesStayBounded) {
+// Variant indices in the scenarios' order.
+constexpr std::size_t kAprise = 0, kArc = 1, kFlc = 2, kVpid = 3;
+
+struct Ranking001 {
+  const char* scenario;
+  std::array<std::size_t, 4> pe, mean_abs, std_abs;  // best first
+};
+
+void expect_ranked(const CompareResult& c, double (*index)(const CompareResult&, std::size_t),
+                   const std::array<std::size_t, 4>& order, const char* what) {
+  for (std::size_t k = 0; k + 1 < order.size(); ++k) {
+    EXPECT_LT(index(c, order[k]), index(c, order[k + 1]))
+        << what << ": " << c.variants[order[k]].variant << " vs "
+        << c.variants[order[k + 1]].variant;
+  }
+}
+
+TEST_P(Paper001, ApriseBeatsEveryBaselineAndItsEstimatesStayBounded) {
   const std::string name = GetParam();
   const CompareResult c = run(name);
   ASSERT_EQ(c.variants.size(), 4u);
   const char* types[] = {"aprise", "arc", "flc", "pid"};
   for (std::size_t i = 0; i < 4; ++i) EXPECT_EQ(c.variants[i].run.channels[0].controller, types[i]);
-  for (std::size_t baseline : {2u, 3u}) {
-    EXPECT_LT(pe(c, 0), pe(c, baseline)) << baseline;
-    EXPECT_LT(mean_abs(c, 0), mean_abs(c, baseline)) << baseline;
-    EXPECT_LT(std_abs(c, 0), std_abs(c, baseline)) << baseline;
-  }
-  EXPECT_LT(pe(c, 1), pe(c, 2));
-  EXPECT_LT(mean_abs(c, 1), mean_abs(c, 2));
-  if (name == "paper001-0.1hz") {
-    for (std::size_t other = 1; other < 4; ++other) {
-      EXPECT_LT(pe(c, 0), pe(c, other)) << other;
-      EXPECT_LT(mean_abs(c, 0), mean_abs(c, other)) << other;
-      EXPECT_LT(std_abs(c, 0), std_abs(c, other)) << other;
-    }
-  }
-  if (name == "paper001-1hz") {
-    EXPECT_LT(mean_abs(c, 0), mean_abs(c, 1));
-  }
+  const Ranking001 rankings[] = {
+      {"paper001-0.1hz",
+       {kAprise, kVpid, kArc, kFlc},
+       {kAprise, kVpid, kArc, kFlc},
+       {kAprise, kVpid, kFlc, kArc}},
+      {"paper001-0.5hz",
+       {kAprise, kArc, kVpid, kFlc},
+       {kAprise, kArc, kVpid, kFlc},
+       {kAprise, kArc, kFlc, kVpid}},
+      {"paper001-1hz",
+       {kAprise, kArc, kFlc, kVpid},
+       {kAprise, kArc, kFlc, kVpid},
+       {kAprise, kArc, kFlc, kVpid}},
+  };
+  const auto* ranking = std::find_if(std::begin(rankings), std::end(rankings),
+                                     [&](const Ranking001& x) { return name == x.scenario; });
+  ASSERT_NE(ranking, std::end(rankings));
+  expect_ranked(c, pe, ranking->pe, "M_e");
+  expect_ranked(c, mean_abs, ranking->mean_abs, "mu");
+  expect_ranked(c, std_abs, ranking->std_abs, "sigma");
 
   const auto cols = read_telemetry_columns(
       c.variants[0].run.telemetry_csv,
