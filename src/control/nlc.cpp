@@ -34,7 +34,7 @@ NlcParams read_nlc_params(config::Reader& r, const ChannelContext& channel) {
                              NlcSign::previous);
   // k0 T >= 2 makes the discrete error dynamics e_{k+1} = (1 - k0 T) e_k unstable even on the
   // ideal model; reject it here rather than on the rig.
-  p.k0 = r.number("k0", Range::open_closed(0.0, 2.0 / channel.period_s - 1e-9));
+  p.k0 = r.number("k0", config::Range{0.0, 2.0 / channel.period_s, true, true});
   p.model = read_nlc_model(r);
   const double offset_mA = r.number("offset_current_mA", Range::any(), 0.0);
   p.offset_V = offset_mA * p.model.volts_per_mA;

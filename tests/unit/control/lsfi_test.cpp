@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "build_controller.hpp"
+#include "paper004_model_yaml.hpp"
 #include "rig/control/factory.hpp"
 #include "unit/control/loop_fixture.hpp"
 
@@ -30,17 +31,8 @@ std::string lsfi_yaml(const std::string& extra) {
          "  mass_kg: 5.7\n"
          "  specimen_stiffness_N_per_m: 5e6\n"
          "  specimen_damping_Ns_per_m: 300\n"
-         "  viscous_Ns_per_m: 300\n"
-         "  area_m2: 5.08e-4\n"
-         "  volume_b_m3: 40.48e-6\n"
-         "  volume_t_m3: 34.42e-6\n"
-         "  bulk_modulus_Pa: 8.5e8\n"
-         "  leakage_m3_per_s_Pa: 5.0e-13\n"
-         "  valve_coefficient_cm3_per_s_mA_sqrtMPa: 2.75\n"
-         "  rated_current_mA: 62\n"
-         "  supply_Pa: 13.85e6\n"
-         "  return_Pa: 0.101e6\n" +
-         extra;
+         "  viscous_Ns_per_m: 300\n" +
+         testing::kPaper004ModelYaml + extra;
 }
 
 using testing::build;
