@@ -132,6 +132,11 @@ RunResult run_rig(RigSetup& setup, const ProgressFn& progress, const std::atomic
   } else if (result.trip.code != safety::FaultCode::none) {
     result.exit_code = kExitFault;
   }
+  if (writer.write_failed()) {
+    // The run itself was fine, but its record is not whole: say so rather than exit 0.
+    if (result.exit_code == kExitOk) result.exit_code = kExitIo;
+    result.error = "telemetry: writing " + result.telemetry_csv.string() + " failed";
+  }
   if (const auto written = write_metrics_json(result, setup); !written) {
     if (result.exit_code == kExitOk) result.exit_code = kExitIo;
     result.error = written.reason;

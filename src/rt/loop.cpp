@@ -54,7 +54,6 @@ void Loop::run() noexcept {
     stats_.latency_us.record(latency_us);
     stats_.compute_us.record(cycle_.last_compute_us());
     progress_t_s_.store(t_s, std::memory_order_relaxed);
-    progress_cycles_.store(k + 1, std::memory_order_relaxed);
     if (phase == Phase::done) break;
 
     deadline += period_ns;

@@ -52,9 +52,6 @@ class Loop {
   [[nodiscard]] double progress_t_s() const noexcept {
     return progress_t_s_.load(std::memory_order_relaxed);
   }
-  [[nodiscard]] std::uint64_t progress_cycles() const noexcept {
-    return progress_cycles_.load(std::memory_order_relaxed);
-  }
 
  private:
   LoopConfig config_;
@@ -63,7 +60,6 @@ class Loop {
   LoopStats stats_;
   std::atomic<bool> abort_{false};
   std::atomic<double> progress_t_s_{0.0};
-  std::atomic<std::uint64_t> progress_cycles_{0};
 };
 
 }  // namespace rig::rt

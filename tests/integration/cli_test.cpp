@@ -118,3 +118,25 @@ TEST(Cli, VelocityFilterAboveNyquistIsAConfigErrorNotACrash) {
 
 }  // namespace
 }  // namespace rig::app
+
+namespace rig::app {
+namespace {
+
+TEST(Cli, TelemetryThatCannotBeWrittenIsAnIoErrorNotACleanRun) {
+  // telemetry.csv is a link to /dev/full: opening works, every write fails (ENOSPC).
+  const auto out = std::filesystem::temp_directory_path() / "rigd_cli_full";
+  std::filesystem::remove_all(out);
+  std::filesystem::create_directories(out);
+  std::filesystem::create_symlink("/dev/full", out / "telemetry.csv");
+  ::testing::internal::CaptureStdout();
+  ::testing::internal::CaptureStderr();
+  const int code = rigd({"run", "--quiet", "--duration", "0.5", "--out", out.string()});
+  (void)::testing::internal::GetCapturedStdout();
+  const std::string err = ::testing::internal::GetCapturedStderr();
+  EXPECT_EQ(code, kExitIo);
+  EXPECT_NE(err.find("telemetry"), std::string::npos) << err;
+  std::filesystem::remove_all(out);
+}
+
+}  // namespace
+}  // namespace rig::app
