@@ -36,6 +36,25 @@ enum class Fault : std::uint8_t {
   stale,        // no fresh value for the configured number of cycles
   non_finite,   // NaN or infinity
   missing,      // not wired on this rig
+  stuck,        // the same value for the configured number of cycles (frozen converter/transmitter)
+  implausible_rate,  // changed faster than the signal physically can (spike, loose contact)
+};
+
+// Hydraulic power the station commands (HPU / hydraulic service manifold solenoids): off, low
+// pressure (for set-up and specimen installation) or high (full supply).
+enum class Hydraulics : std::uint8_t { off, low, high };
+
+// Digital inputs the station reads every cycle.
+struct StationInputs {
+  bool estop_closed = true;  // the external e-stop chain is closed (healthy); open = stop now
+};
+
+// Digital outputs the station writes every cycle.
+struct StationOutputs {
+  Hydraulics hydraulics = Hydraulics::off;
+  // Flips every cycle while the loop is healthy; an external safety relay drops the hydraulics
+  // when it stops toggling (a stalled or faulted loop cannot hold the rig pressurised).
+  bool watchdog_toggle = false;
 };
 
 struct ChannelSample {
@@ -62,6 +81,7 @@ struct Sample {
   double t_s = 0.0;         // time since the loop started (virtual or CLOCK_MONOTONIC)
   std::uint64_t cycle = 0;  // cycle counter, 0 on the first cycle
   std::array<ChannelSample, kMaxChannels> ch{};
+  StationInputs inputs;
 };
 
 // A value and its time derivatives, as the analytic trajectory generators produce them.
@@ -95,6 +115,7 @@ struct ChannelCommand {
 
 struct CommandSet {
   std::array<ChannelCommand, kMaxChannels> ch{};
+  StationOutputs station;
 };
 
 enum class ControlledVariable : std::uint8_t { force, position };

@@ -1,58 +1,67 @@
 #pragma once
-// First-cut interlocks (the full supervisor with station states and graded actions comes later):
-// limit breaches, an invalid controlled-variable feedback, a non-finite or failed controller step,
-// too many consecutive deadline overruns and HAL errors each latch a fault. The latch keeps the
-// first trip (the cause; later trips are consequences) and stays set until reset() — like
-// LinuxCNC's estop_latch, a fault never clears itself.
+// The fault latch: every condition that must end in FAULT (an interlock-grade limit, an invalid
+// feedback, a non-finite or failed controller step, overruns, HAL errors, the e-stop chain, an
+// RT stall) trips it. The latch keeps the first trip (the cause; later trips are consequences)
+// and stays set until reset(): like LinuxCNC's estop_latch, a fault never clears itself.
 
 #include <array>
 #include <cstdint>
-#include <limits>
 #include <string_view>
 
-#include "rig/config.hpp"
 #include "rig/signals.hpp"
+#include "safety/action.hpp"
+#include "safety/quantity.hpp"
 
 namespace rig::safety {
 
 enum class FaultCode : std::uint8_t {
   none = 0,
-  force_limit,
-  position_limit,
-  invalid_feedback,
-  non_finite_command,
-  controller_error,
-  overruns,
+  limit,               // a limit detector with action interlock or power_off (see Trip::quantity)
+  invalid_feedback,    // a signal the active controller uses is invalid
+  non_finite_command,  // the controller produced NaN or infinity
+  controller_error,    // the controller's step reported an error
+  overruns,            // too many consecutive deadline overruns
+  overrun_budget,      // too many deadline overruns within one second
   hal_read,
   hal_write,
-  operator_abort,
+  operator_abort,   // a second SIGINT/SIGTERM, or an abort request
+  estop_open,       // the external e-stop chain opened
+  rt_stall,         // the RT heartbeat stopped: the non-RT watchdog drove the outputs safe
+  hydraulics_lost,  // supply pressure gone while the loop was closed
 };
 
 // A sentence for people ("force limit") and the identifier for files ("force_limit").
 [[nodiscard]] std::string_view describe(FaultCode code) noexcept;
 [[nodiscard]] std::string_view code_name(FaultCode code) noexcept;
 
-struct Limit {
-  double lower = -std::numeric_limits<double>::infinity();
-  double upper = std::numeric_limits<double>::infinity();
-  [[nodiscard]] bool inside(double v) const noexcept { return v >= lower && v <= upper; }
+struct Trip {
+  FaultCode code = FaultCode::none;
+  std::uint8_t channel = 0;
+  double t_s = 0.0;
+  double value = 0.0;                   // the offending value (NaN for non-finite commands)
+  double limit = 0.0;                   // the limit it crossed (0 where none applies)
+  Quantity quantity = Quantity::force;  // for FaultCode::limit and invalid_feedback
+  Action action = Action::interlock;    // interlock or power_off
 };
 
+// Transitional: the per-channel force/position limits of the first cut, until the limit
+// detectors (safety/limit_detector.hpp) replace them.
+struct Limit {
+  double lower = -1e300;
+  double upper = 1e300;
+  [[nodiscard]] bool inside(double v) const noexcept { return v >= lower && v <= upper; }
+};
 struct ChannelLimits {
   Limit force_N;
   Limit position_m;
 };
 
-// Reads `limits: {force_N: {lower, upper}, position_m: {lower, upper}}` (each optional).
+}  // namespace rig::safety
+namespace rig::config {
+class Reader;
+}
+namespace rig::safety {
 ChannelLimits read_channel_limits(config::Reader& r);
-
-struct Trip {
-  FaultCode code = FaultCode::none;
-  std::uint8_t channel = 0;
-  double t_s = 0.0;
-  double value = 0.0;  // the offending value (NaN for non-finite commands)
-  double limit = 0.0;  // the limit it crossed (0 where none applies)
-};
 
 class Interlock {
  public:
@@ -60,10 +69,13 @@ class Interlock {
   void trip(const Trip& t) noexcept {
     if (!faulted()) first_ = t;
   }
-  // RT. Checks one channel's measured force and position against its limits.
   void check_limits(std::uint8_t channel, const ChannelSample& y, const ChannelLimits& limits,
-                    double t_s) noexcept;
-
+                    double t_s) noexcept {
+    if (y.valid(Signal::force) && !limits.force_N.inside(y.force_N)) {
+      trip({FaultCode::limit, channel, t_s, y.force_N,
+            y.force_N > limits.force_N.upper ? limits.force_N.upper : limits.force_N.lower});
+    }
+  }
   [[nodiscard]] bool faulted() const noexcept { return first_.code != FaultCode::none; }
   [[nodiscard]] const Trip& first_trip() const noexcept { return first_; }
   // Non-RT: an operator reset. The caller checks that the cause is gone first.

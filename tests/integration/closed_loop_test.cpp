@@ -119,7 +119,7 @@ TEST(ClosedLoop, ForceLimitBreachFaultsKeepsTelemetryToTheFaultAndEndsSafe) {
   ASSERT_TRUE(setup.ok());
   const app::RunResult r = app::run_rig(setup);
   EXPECT_EQ(r.exit_code, 3);
-  EXPECT_EQ(r.trip.code, safety::FaultCode::force_limit);
+  EXPECT_EQ(r.trip.code, safety::FaultCode::limit);
   EXPECT_GT(r.trip.value, 2000.0);
   EXPECT_DOUBLE_EQ(r.final_command.ch[0].valve_V, 0.0);
 
@@ -143,7 +143,7 @@ TEST(ClosedLoop, ForceLimitBreachFaultsKeepsTelemetryToTheFaultAndEndsSafe) {
   std::ifstream metrics(r.metrics_json);
   std::stringstream json;
   json << metrics.rdbuf();
-  EXPECT_NE(json.str().find("\"force_limit\""), std::string::npos);
+  EXPECT_NE(json.str().find("\"limit\""), std::string::npos);
 }
 
 TEST(ClosedLoop, BadConfigNeverStartsTheLoop) {

@@ -27,7 +27,11 @@ class Backend {
   [[nodiscard]] virtual StepStatus read(Sample& sample) noexcept = 0;
   // RT. Writes the commands of every configured channel.
   [[nodiscard]] virtual StepStatus write(const CommandSet& command) noexcept = 0;
-  // RT-safe. Drives every output to its safe value (valve null, drive quick-stop).
+  // Drives every output to its safe value: valve null, drive quick-stop, hydraulics off, the
+  // watchdog output held. Contract (the RT-heartbeat watchdog and the second SIGTERM depend on
+  // it, see src/safety/output_gate.hpp): RT-safe, callable from any thread concurrently with
+  // read()/write() without a data race, and async-signal-safe -- so it touches only atomics and
+  // issues plain syscalls (an ioctl, a CAN frame), never a lock or an allocation.
   virtual void safe() noexcept = 0;
 
   [[nodiscard]] virtual std::string_view name() const noexcept = 0;

@@ -51,7 +51,7 @@ TEST(Interlock, TripsWhenForceExceedsUpperLimitAndNullsTheValveInTheSameCycle) {
   }
   const int writes_before = h.hal.writes;
   EXPECT_EQ(c.step(0.020, 20, 0, 0.0), Phase::fault);
-  EXPECT_EQ(c.interlock().first_trip().code, FaultCode::force_limit);
+  EXPECT_EQ(c.interlock().first_trip().code, FaultCode::limit);
   EXPECT_DOUBLE_EQ(c.interlock().first_trip().value, 5000.5);
   EXPECT_DOUBLE_EQ(c.interlock().first_trip().limit, 5000.0);
   // The breaching cycle wrote no command; it drove the outputs safe instead.
@@ -67,7 +67,7 @@ TEST(Interlock, TripsWhenForceFallsBelowLowerLimit) {
   Cycle c(h.hal, h.channels, nullptr, h.plan, {});
   c.arm(0.0);
   EXPECT_EQ(c.step(0.0, 0, 0, 0.0), Phase::fault);
-  EXPECT_EQ(c.interlock().first_trip().code, FaultCode::force_limit);
+  EXPECT_EQ(c.interlock().first_trip().code, FaultCode::limit);
   EXPECT_DOUBLE_EQ(c.interlock().first_trip().limit, -5000.0);
 }
 
@@ -94,7 +94,7 @@ TEST(Interlock, FaultStaysLatchedWhenTheCauseGoesAway) {
   Phase p = Phase::running;
   for (; cycle < 8; ++cycle) p = c.step(cycle * 1e-3, cycle, 0, 0.0);
   EXPECT_EQ(p, Phase::fault);
-  EXPECT_EQ(c.interlock().first_trip().code, FaultCode::force_limit);
+  EXPECT_EQ(c.interlock().first_trip().code, FaultCode::limit);
   EXPECT_EQ(h.hal.writes, 3);  // cycles 0, 1, 2 only
   EXPECT_DOUBLE_EQ(c.last_command().ch[0].valve_V, 0.0);
 }
@@ -136,7 +136,7 @@ TEST(Interlock, RunEndsAfterPostFaultTimeWithOutputsSafe) {
   LoopConfig config;
   Loop loop(config, clock, c);
   loop.run();
-  EXPECT_EQ(c.interlock().first_trip().code, FaultCode::force_limit);
+  EXPECT_EQ(c.interlock().first_trip().code, FaultCode::limit);
   EXPECT_NEAR(c.interlock().first_trip().t_s, 0.010, 1e-9);
   EXPECT_EQ(loop.stats().cycles, 16u);  // 0..10 ms running, then 5 ms of post-fault record
   EXPECT_DOUBLE_EQ(h.hal.written.ch[0].valve_V, 0.0);
