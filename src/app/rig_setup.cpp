@@ -106,6 +106,11 @@ RigSetup load_rig(const std::string& file, const std::vector<std::string>& overr
   return finish(config::load(file, overrides, node_overrides), file);
 }
 
+RigSetup load_rig_text(const std::string& text, const std::string& name,
+                       const std::vector<std::string>& overrides) {
+  return finish(config::load_text(text, name, overrides), name);
+}
+
 RigSetup load_embedded_default(const std::vector<std::string>& overrides) {
   register_embedded_files();
   return finish(

@@ -40,6 +40,10 @@ struct RigSetup {
 // subtrees from another file (a scenario variant's controller), applied before them.
 RigSetup load_rig(const std::string& file, const std::vector<std::string>& overrides,
                   const std::vector<config::NodeOverride>& node_overrides = {});
+// Loads and validates YAML text as if it were the file `name` (relative includes resolve against
+// name's folder). The fuzzer and tests use it.
+RigSetup load_rig_text(const std::string& text, const std::string& name,
+                       const std::vector<std::string>& overrides = {});
 // The configuration compiled into rigd (config/sim.yaml and the plant it names).
 RigSetup load_embedded_default(const std::vector<std::string>& overrides);
 
