@@ -21,7 +21,10 @@ rig_module(reference DEPS rig_config)
 rig_module(estimate DEPS rig_config)
 rig_module(control DEPS rig_config rig_reference Eigen3::Eigen)
 rig_module(telemetry DEPS rig_config Threads::Threads)
-rig_module(safety DEPS rig_config)
+# The RT-heartbeat monitor pets the systemd watchdog through libsystemd (sd_notify).
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(SYSTEMD REQUIRED IMPORTED_TARGET libsystemd)
+rig_module(safety DEPS rig_config rig_telemetry Threads::Threads PkgConfig::SYSTEMD)
 rig_module(rt DEPS rig_config rig_reference rig_estimate rig_control rig_telemetry rig_safety
            Threads::Threads)
 
