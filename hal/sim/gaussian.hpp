@@ -9,6 +9,15 @@
 
 namespace rig::sim {
 
+// SplitMix64 finaliser: independent, reproducible seeds for each noise stream (sensor, noise
+// burst) from one configured seed.
+inline std::uint64_t mix_seed(std::uint64_t seed, std::uint64_t stream) noexcept {
+  std::uint64_t z = seed + 0x9E3779B97F4A7C15ull * (stream + 1);
+  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+  z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+  return z ^ (z >> 31);
+}
+
 class Gaussian {
  public:
   explicit Gaussian(std::uint64_t seed) : rng_(seed) {}

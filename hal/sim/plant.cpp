@@ -10,7 +10,11 @@ enum Index : std::size_t { kX, kV, kPa, kPb, kSpool, kSpoolRate };
 
 }  // namespace
 
-Plant::Plant(const PlantParams& params, const InitialState& initial) : params_(params) {
+Plant::Plant(const PlantParams& params, const InitialState& initial)
+    : params_(params),
+      supply_Pa_(params.supply_Pa),
+      valve_(params.valve),
+      specimen_(params.mechanics.specimen) {
   const auto& c = params_.cylinder;
   d2_to_flow_ = (c.volume_a_m3 + c.volume_b_m3) / (4.0 * c.bulk_modulus_Pa);
   reset(initial);
@@ -54,6 +58,25 @@ void Plant::set_disturbance_offset(double d1_N, double d2_Paps) noexcept {
   d2_offset_ = d2_Paps;
 }
 
+void Plant::set_supply_Pa(double supply_Pa) noexcept {
+  if (std::isfinite(supply_Pa)) supply_Pa_ = supply_Pa;
+}
+
+void Plant::set_valve_null_shift(double shift) noexcept {
+  valve_.null_offset = params_.valve.null_offset + (std::isfinite(shift) ? shift : 0.0);
+}
+
+void Plant::set_spool_frozen(bool frozen) noexcept {
+  if (frozen && !spool_frozen_) state_.spool_rate = 0.0;
+  spool_frozen_ = frozen;
+}
+
+void Plant::set_specimen_scale(double factor) noexcept {
+  const double f = std::isfinite(factor) ? std::max(factor, 0.0) : 1.0;
+  specimen_.stiffness_N_per_m = f * params_.mechanics.specimen.stiffness_N_per_m;
+  specimen_.damping_Ns_per_m = f * params_.mechanics.specimen.damping_Ns_per_m;
+}
+
 double Plant::disturbance(const Trajectory* d, double offset, double t) const noexcept {
   return offset + (d != nullptr ? d->at(t).value : 0.0);
 }
@@ -75,8 +98,8 @@ double Plant::far_end_velocity_mps() const noexcept {
 }
 
 double Plant::force_N() const noexcept {
-  return specimen_force(params_.mechanics.specimen, state_.position_m, state_.velocity_mps,
-                        far_end_position_m(), far_end_velocity_mps());
+  return specimen_force(specimen_, state_.position_m, state_.velocity_mps, far_end_position_m(),
+                        far_end_velocity_mps());
 }
 
 Plant::Vec Plant::derivative(double t, const Vec& s) const noexcept {
@@ -87,16 +110,17 @@ Plant::Vec Plant::derivative(double t, const Vec& s) const noexcept {
   const double x_far = far_.x + far_.v * tau + 0.5 * far_.a * tau * tau;
   const double v_far = far_.v + far_.a * tau;
 
-  const auto q = valve_flows(p.valve, s[kSpool], s[kPa], s[kPb], p.supply_Pa, p.return_Pa);
+  const auto q = valve_flows(valve_, s[kSpool], s[kPa], s[kPb], supply_Pa_, p.return_Pa);
   const double extra_flow = d2_to_flow_ * disturbance(d2_.get(), d2_offset_, t);
   const auto dp = chamber_rates(c, s[kX], s[kV], s[kPa], s[kPb], q.into_a, q.out_of_b, extra_flow);
 
   const double force =
       c.area_a_m2 * s[kPa] - c.area_b_m2 * s[kPb] -
-      specimen_force(m.specimen, s[kX], s[kV], x_far, v_far) - friction_force(m.friction, s[kV]) +
+      specimen_force(specimen_, s[kX], s[kV], x_far, v_far) - friction_force(m.friction, s[kV]) +
       end_stop_force(m, 0.5 * c.stroke_m, s[kX], s[kV]) + disturbance(d1_.get(), d1_offset_, t);
 
   const double wn = 2.0 * M_PI * p.valve.bandwidth_Hz;
+  if (spool_frozen_) return {s[kV], force / m.mass_kg, dp.dpa, dp.dpb, 0.0, 0.0};
   const double spool_acc =
       wn * wn * (command_ - s[kSpool]) - 2.0 * p.valve.damping * wn * s[kSpoolRate];
   return {s[kV], force / m.mass_kg, dp.dpa, dp.dpb, s[kSpoolRate], spool_acc};

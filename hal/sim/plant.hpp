@@ -65,13 +65,27 @@ class Plant {
   // RT. Constant disturbances added to the trajectories (tests, fault injection).
   void set_disturbance_offset(double d1_N, double d2_Paps) noexcept;
 
+  // RT. Pressure at the valve's P port from now on, Pa absolute (the HPU's output, see
+  // sim/hpu.hpp); params().supply_Pa until set.
+  void set_supply_Pa(double supply_Pa) noexcept;
+  // RT, fault injection. Added to the valve's null offset (fraction of rated stroke).
+  void set_valve_null_shift(double shift) noexcept;
+  // RT, fault injection. A frozen spool stays where it is (rate zero) whatever the command.
+  void set_spool_frozen(bool frozen) noexcept;
+  // RT, fault injection. Specimen stiffness and damping multiplied by `factor` (a cracked or
+  // broken specimen: 1 = intact).
+  void set_specimen_scale(double factor) noexcept;
+
   // RT. Integrates from time_s() to t_s with RK4 on substeps of at most max_step_s. Returns
   // false (and stops) if the state becomes non-finite or t_s lies in the past.
   [[nodiscard]] bool advance_to(double t_s, double max_step_s) noexcept;
 
   [[nodiscard]] double time_s() const noexcept { return t_; }
   [[nodiscard]] const PlantState& state() const noexcept { return state_; }
+  // The configured parameters; the supply and the injected faults act on top of them.
   [[nodiscard]] const PlantParams& params() const noexcept { return params_; }
+  [[nodiscard]] double supply_Pa() const noexcept { return supply_Pa_; }
+  [[nodiscard]] bool spool_frozen() const noexcept { return spool_frozen_; }
   // Load-cell (specimen) force, N.
   [[nodiscard]] double force_N() const noexcept;
   [[nodiscard]] double far_end_position_m() const noexcept;
@@ -101,6 +115,11 @@ class Plant {
   double d1_offset_ = 0.0;
   double d2_offset_ = 0.0;
   double d2_to_flow_ = 0.0;  // V_t / (4 beta), m^3 per Pa
+  // The acting supply, valve and specimen: params_ with the HPU output and injected faults.
+  double supply_Pa_ = 0.0;
+  ValveParams valve_;
+  SpecimenParams specimen_;
+  bool spool_frozen_ = false;
 };
 
 }  // namespace rig::sim

@@ -1,15 +1,26 @@
 #include "sim/signal_chain.hpp"
 
 #include <cmath>
+#include <limits>
 
 namespace rig::sim {
 
-hal::Reading MeasuredSignal::measure(double true_si) noexcept {
+hal::Reading MeasuredSignal::measure(double true_si, const SignalTamper& tamper) noexcept {
   if (!config_.wired) return {0.0, Fault::missing};
-  const double noisy =
-      config_.noise_std > 0.0 ? true_si + config_.noise_std * noise_.draw() : true_si;
-  counts_ = hal::to_counts(noisy, config_.adc, config_.scaling);
-  return hal::to_si(counts_, config_.adc, config_.scaling);
+  const double noise = config_.noise_std > 0.0 ? config_.noise_std * noise_.draw() : 0.0;
+  if (tamper.hold_counts && holding_) {
+    // counts_ stays as latched
+  } else if (!std::isnan(tamper.forced_loop_mA)) {
+    const bool loop = config_.scaling.kind == hal::InputScaling::Kind::current_loop;
+    const double volts = loop ? 1.0e-3 * tamper.forced_loop_mA * config_.scaling.shunt_ohm : 0.0;
+    counts_ = hal::volts_to_counts(volts, config_.adc);
+  } else {
+    counts_ = hal::to_counts(true_si + noise + tamper.add_si, config_.adc, config_.scaling);
+  }
+  holding_ = tamper.hold_counts;
+  auto r = hal::to_si(counts_, config_.adc, config_.scaling);
+  if (tamper.deliver_nan) r.si = std::numeric_limits<double>::quiet_NaN();
+  return r;
 }
 
 SignalConfig current_loop_signal(double lo, double hi) {

@@ -1,43 +1,71 @@
 #pragma once
 // The simulated rig as a rig::hal::Backend: per channel a nonlinear valve-controlled plant
 // (sim/plant.hpp), its sensors through transmitters and A/D counts (sim/signal_chain.hpp) and
-// the valve command through the D/A's counts.
+// the valve command through the D/A's counts; for the station an HPU (sim/hpu.hpp), an
+// optional watchdog relay (sim/watchdog_relay.hpp), the e-stop chain and typed fault
+// injections (sim/injection.hpp).
 //
 // Timing: read(sample) integrates every plant from the previous read to sample.t_s with the
 // last written command held (zero-order hold), so the loop decides the pace: real time or
 // lock-stepped virtual time.
+//
+// Threads: read()/write() belong to the RT thread. safe() may run on any thread, or in a
+// signal handler, at any time: the outputs it drives are registers -- each channel's D/A
+// counts, the hydraulics command, a far-end hold request -- held in lock-free atomics that
+// write() and safe() store and read() loads at the start of its integration. Nothing else is
+// shared, so there is no lock and no data race.
 
+#include <array>
+#include <atomic>
 #include <cstddef>
+#include <cstdint>
 #include <memory>
 #include <string_view>
 #include <vector>
 
 #include "rig/config.hpp"
 #include "rig/hal/backend.hpp"
+#include "sim/fault_injector.hpp"
+#include "sim/hpu.hpp"
+#include "sim/injection.hpp"
 #include "sim/plant.hpp"
 #include "sim/signal_chain.hpp"
 #include "sim/sim_config.hpp"
+#include "sim/watchdog_relay.hpp"
 
 namespace rig::sim {
 
 class SimBackend final : public hal::Backend {
  public:
-  // Non-RT. `period_s` is the loop period; steps are never longer than it.
+  // Non-RT. `period_s` is the loop period; steps are never longer than it. Arms the configured
+  // faults. Starts safe: valves at null, hydraulics off (supply at return pressure).
   SimBackend(SimConfig config, double period_s);
 
   [[nodiscard]] SetupResult open() override;
   void close() noexcept override;
-  // RT. Error if sample.t_s is not finite or lies before the previous read, or a plant state
-  // became non-finite; every channel is still filled as well as possible.
+  // RT. Error if sample.t_s is not finite or lies before the previous read, a plant state
+  // became non-finite, or a hal_read_error injection is active; every channel is still filled
+  // as well as possible, and Sample::inputs.estop_closed is set.
   [[nodiscard]] StepStatus read(Sample& sample) noexcept override;
-  // RT. Error on a non-finite valve or far-end command; that channel's valve goes to 0 V.
+  // RT. Error on a non-finite valve or far-end command (that channel's valve goes to 0 V) or an
+  // unknown hydraulics value (taken as off). While a hal_write_error injection is active it
+  // applies nothing and returns error.
   [[nodiscard]] StepStatus write(const CommandSet& command) noexcept override;
-  // RT-safe. Valve 0 V on every channel; far ends hold where they are.
+  // Any thread, async-signal-safe. Valve null code on every D/A, hydraulics off, far ends hold
+  // where they are from the next read; the watchdog output is left as last written (held).
   void safe() noexcept override;
   [[nodiscard]] std::string_view name() const noexcept override { return "sim"; }
 
+  // Non-RT: before a run or between runs, never concurrently with read()/write(). Arms a fault
+  // (sim/injection.hpp); throws std::invalid_argument with the reason when resolve() rejects
+  // it. read() and write() never allocate, whatever is armed.
+  void inject(const Injection& injection);
+  void clear_injections() noexcept { injector_.clear(); }
+  [[nodiscard]] std::size_t injections() const noexcept { return injector_.size(); }
+
   // Introspection for tests and tools: true (noise-free) plant state, disturbance hooks
-  // (Plant::set_disturbance*), the sensors and the D/A.
+  // (Plant::set_disturbance*), the sensors, the HPU. Not thread-safe against read()/write(),
+  // except valve_counts/valve_V/hydraulics_command, which load the output registers.
   [[nodiscard]] std::size_t channels() const noexcept { return channels_.size(); }
   [[nodiscard]] Plant& plant(std::size_t i) noexcept { return channels_[i].plant; }
   [[nodiscard]] const Plant& plant(std::size_t i) const noexcept { return channels_[i].plant; }
@@ -45,11 +73,21 @@ class SimBackend final : public hal::Backend {
   [[nodiscard]] const MeasuredSignal& signal(std::size_t i, Signal s) const noexcept {
     return channels_[i].signals[static_cast<std::size_t>(s)];
   }
-  // The D/A's last output: counts and the quantised volts they stand for.
+  // The D/A's output register: counts and the quantised volts they stand for.
   [[nodiscard]] std::uint32_t valve_counts(std::size_t i) const noexcept {
-    return channels_[i].dac_counts;
+    return dac_counts_[i].load(std::memory_order_acquire);
   }
-  [[nodiscard]] double valve_V(std::size_t i) const noexcept { return channels_[i].dac_V; }
+  [[nodiscard]] double valve_V(std::size_t i) const noexcept;
+  // The hydraulics output register (what the station commands, before the watchdog relay).
+  [[nodiscard]] Hydraulics hydraulics_command() const noexcept {
+    return hydraulics_.load(std::memory_order_acquire);
+  }
+  // The HPU's true output pressure at channel i's valve, Pa absolute.
+  [[nodiscard]] double supply_Pa(std::size_t i) const noexcept {
+    return channels_[i].hpu.supply_Pa();
+  }
+  // Whether the watchdog relay held the hydraulics enabled over the last read's interval.
+  [[nodiscard]] bool relay_energised() const noexcept { return relay_energised_; }
 
  private:
   struct Channel {
@@ -57,12 +95,23 @@ class SimBackend final : public hal::Backend {
     std::vector<MeasuredSignal> signals;  // kSignalCount entries, in Signal order
     hal::Converter dac;
     double step_s = 0.0;
-    std::uint32_t dac_counts = 0;
-    double dac_V = 0.0;
+    Hpu hpu;
   };
-  void drive_valve(Channel& ch, double volts) noexcept;
 
   std::vector<Channel> channels_;
+  std::size_t live_ = 0;  // min(channels, kMaxChannels); fixed after construction
+  // Output registers (see the class comment).
+  std::array<std::atomic<std::uint32_t>, kMaxChannels> dac_counts_{};
+  std::array<std::uint32_t, kMaxChannels> null_counts_{};
+  std::atomic<Hydraulics> hydraulics_{Hydraulics::off};
+  std::atomic<bool> watchdog_toggle_{false};
+  std::atomic<bool> hold_far_ends_{false};
+  // RT-thread state.
+  WatchdogRelay relay_;
+  FaultInjector injector_;
+  Effects effects_;
+  double t_last_s_ = 0.0;  // time of the previous read: the plants' time
+  bool relay_energised_ = false;
 };
 
 // Non-RT. Builds the sim backend from the reader of the YAML map hal.sim, for `channels`

@@ -1,9 +1,11 @@
 #include "sim/sim_config.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 
 #include "rig/reference.hpp"
+#include "sim/watchdog_relay.hpp"
 
 namespace rig::sim {
 namespace {
@@ -78,7 +80,21 @@ SimConfig read_sim_config(config::Reader& sim, std::size_t channels) {
   cfg.step_s = sim.number("step_s", config::Range::closed(1.0e-8, 1.0e-3), 0.0);
   for (auto& ch : sim.list("channels", channels, channels))
     cfg.channels.push_back(read_channel(ch));
+  if (auto hpu = sim.optional_child("hpu")) cfg.hpu = read_hpu(*hpu);
+  if (auto relay = sim.optional_child("watchdog_relay"))
+    cfg.watchdog_timeout_s = read_watchdog_relay_timeout_s(*relay);
+  for (auto& f : sim.list("faults", 0, 256)) {
+    if (auto in = read_injection(f, cfg.channels.size())) cfg.faults.push_back(*in);
+  }
   sim.done();
+  for (std::size_t i = 0; i < cfg.channels.size(); ++i) {
+    const auto& p = cfg.channels[i].plant;
+    const double low = cfg.hpu.low_Pa;
+    if (!std::isnan(low) && (low <= p.return_Pa || low > p.supply_Pa)) {
+      sim.error("hpu", "low_Pa must lie above channel " + std::to_string(i) +
+                           "'s return_Pa and at most its supply_Pa");
+    }
+  }
   // A given step must keep RK4 stable on every channel's fastest mode; the suggested step has a
   // margin of about 5 against RK4's stability limit (2.8 rad on the real axis and ~2.8 on the
   // imaginary one, versus 0.5 and 0.05 there).

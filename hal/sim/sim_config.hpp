@@ -10,6 +10,8 @@
 #include "rig/hal/scaling.hpp"
 #include "rig/signals.hpp"
 #include "rig/trajectory.hpp"
+#include "sim/hpu.hpp"
+#include "sim/injection.hpp"
 #include "sim/plant.hpp"
 #include "sim/signal_chain.hpp"
 
@@ -28,6 +30,9 @@ struct SimConfig {
   std::uint64_t seed = 1;
   double step_s = 0.0;  // 0 = per channel, suggested_step_s() of its plant
   std::vector<ChannelConfig> channels;
+  HpuParams hpu;
+  double watchdog_timeout_s = 0.0;  // 0 = no watchdog relay fitted
+  std::vector<Injection> faults;    // resolved (sim/injection.hpp)
 };
 
 // The YAML key of each Signal, in Signal order.

@@ -107,6 +107,7 @@ channels:
   ASSERT_TRUE(l.doc.context->errors.empty()) << config::report(*l.doc.context);
   CommandSet cmd;
   cmd.ch[0].valve_V = 0.3;
+  cmd.station.hydraulics = Hydraulics::high;  // the sim starts with the HPU off
   ASSERT_EQ(l.backend->write(cmd), StepStatus::ok);
   // N per count: 40 kN over 16 mA; one count = 10 V / 4096 over 500 ohm.
   const double lsb = 40000.0 / 16.0e-3 * (10.0 / 4096.0 / 500.0);
@@ -153,6 +154,12 @@ TEST(SimBackend, NonFiniteCommandIsAnErrorAndNullsTheValve) {
   cmd.ch[0].valve_V = 5.0;
   ASSERT_EQ(l.backend->write(cmd), StepStatus::ok);
   l.backend->safe();
+  // safe() only stores the D/A register (it may run on another thread); the plant takes the
+  // register's null code at the next read.
+  EXPECT_EQ(l.sim().valve_V(0), 0.0);
+  Sample s;
+  s.t_s = 1.0e-3;
+  ASSERT_EQ(l.backend->read(s), StepStatus::ok);
   EXPECT_EQ(l.sim().plant(0).spool_command(), 0.0);
 }
 
@@ -172,7 +179,11 @@ TEST(SimBackend, UnwiredSignalReadsMissingAndOthersValid) {
   auto l = load(
       "channels:\n  - plant: config/rigs/paper000.yaml\n    signals: {far_end_position: {wired: "
       "false}}\n");
+  CommandSet cmd;
+  cmd.station.hydraulics = Hydraulics::high;
+  ASSERT_EQ(l.backend->write(cmd), StepStatus::ok);
   Sample s;
+  s.t_s = 1.0;  // 20 HPU time constants: the supply has settled at its nominal 80 bar
   ASSERT_EQ(l.backend->read(s), StepStatus::ok);
   EXPECT_EQ(s.ch[0].fault[static_cast<std::size_t>(Signal::far_end_position)], Fault::missing);
   for (auto sig : {Signal::force, Signal::position, Signal::pressure_a, Signal::pressure_b,

@@ -30,6 +30,7 @@ std::vector<double> closed_loop_force(double step_s) {
   std::vector<double> force;
   Sample sample;
   CommandSet cmd;
+  cmd.station.hydraulics = Hydraulics::high;  // the supply rises with the HPU's lag meanwhile
   for (int k = 0; k <= 1000; ++k) {
     const double t = 1.0e-3 * k;
     sample.t_s = t;
