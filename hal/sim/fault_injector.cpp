@@ -8,8 +8,12 @@ namespace {
 // Noise-burst streams come after the sensors' streams (channel * kSignalCount + signal).
 constexpr std::uint64_t kBurstStreamBase = 1u << 20;
 
+// Loop times are k * period in floating point, an ulp or so off the decimal a scenario names
+// (0.3 - 0.1 < 0.2); 1 ns of slack puts an onset or end on the grid point it names.
+constexpr double kTimeSlack_s = 1.0e-9;
+
 bool active(const Injection& in, double t) noexcept {
-  return t >= in.at_s && t - in.at_s < in.duration_s;
+  return t >= in.at_s - kTimeSlack_s && t - in.at_s < in.duration_s - kTimeSlack_s;
 }
 
 }  // namespace
@@ -34,7 +38,7 @@ void FaultInjector::evaluate(double t_start_s, double t_end_s, Effects& out) noe
         sig.hold_counts = sig.hold_counts || sample_on;
         break;
       case InjectionKind::spike:
-        if (!a.fired && t_end_s >= in.at_s) {
+        if (!a.fired && t_end_s >= in.at_s - kTimeSlack_s) {
           a.fired = true;
           sig.add_si += in.magnitude;
         }

@@ -33,5 +33,36 @@ channels:
   EXPECT_EQ(counter.count(), 0);
 }
 
+TEST(SimBackend, ReadAndWriteDoNotAllocateWithEveryInjectionKindArmed) {
+  auto doc = config::load_text(
+      "watchdog_relay: {timeout_s: 0.02}\nchannels:\n  - plant: config/rigs/paper000.yaml\n",
+      "test.yaml", {});
+  auto backend = make_backend(*doc.root, 1, 1.0e-3);
+  ASSERT_TRUE(doc.context->errors.empty()) << config::report(*doc.context);
+  auto& sim = static_cast<SimBackend&>(*backend);
+  for (auto kind : kInjectionKinds) {
+    Injection in;
+    in.kind = kind;
+    in.at_s = 0.1;
+    in.duration_s = 0.05;
+    in.magnitude = kind == InjectionKind::slow_read ? 1.0e-5 : 0.01;
+    if (kind == InjectionKind::open_circuit) in.magnitude = 2.0;
+    sim.inject(in);
+  }
+  Sample sample;
+  CommandSet cmd;
+  cmd.station.hydraulics = Hydraulics::high;
+  const rig::testing::CountAllocations counter;
+  for (int k = 0; k < 300; ++k) {
+    sample.t_s = 1.0e-3 * k;
+    (void)backend->read(sample);
+    cmd.ch[0].valve_V = 0.5;
+    cmd.station.watchdog_toggle = !cmd.station.watchdog_toggle;
+    (void)backend->write(cmd);
+  }
+  EXPECT_EQ(counter.count(), 0);
+  EXPECT_EQ(sim.injections(), kInjectionKindCount);
+}
+
 }  // namespace
 }  // namespace rig::sim
