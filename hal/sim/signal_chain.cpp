@@ -8,14 +8,15 @@ namespace rig::sim {
 hal::Reading MeasuredSignal::measure(double true_si, const SignalTamper& tamper) noexcept {
   if (!config_.wired) return {0.0, Fault::missing};
   const double noise = config_.noise_std > 0.0 ? config_.noise_std * noise_.draw() : 0.0;
-  if (tamper.hold_counts && holding_) {
-    // counts_ stays as latched
-  } else if (!std::isnan(tamper.forced_loop_mA)) {
-    const bool loop = config_.scaling.kind == hal::InputScaling::Kind::current_loop;
-    const double volts = loop ? 1.0e-3 * tamper.forced_loop_mA * config_.scaling.shunt_ohm : 0.0;
-    counts_ = hal::volts_to_counts(volts, config_.adc);
-  } else {
-    counts_ = hal::to_counts(true_si + noise + tamper.add_si, config_.adc, config_.scaling);
+  // A held conversion keeps the counts latched when the hold began.
+  if (!(tamper.hold_counts && holding_)) {
+    if (std::isnan(tamper.forced_loop_mA)) {
+      counts_ = hal::to_counts(true_si + noise + tamper.add_si, config_.adc, config_.scaling);
+    } else {
+      const bool loop = config_.scaling.kind == hal::InputScaling::Kind::current_loop;
+      const double volts = loop ? 1.0e-3 * tamper.forced_loop_mA * config_.scaling.shunt_ohm : 0.0;
+      counts_ = hal::volts_to_counts(volts, config_.adc);
+    }
   }
   holding_ = tamper.hold_counts;
   auto r = hal::to_si(counts_, config_.adc, config_.scaling);
