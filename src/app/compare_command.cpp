@@ -144,7 +144,7 @@ telemetry::StepResponse step_of(const RunResult& r) {
   if (!cols) return {};
   std::vector<double> t, ref, y;
   for (std::size_t i = 0; i < (*cols)[0].size(); ++i) {
-    if ((*cols)[1][i] != static_cast<double>(rt::Phase::running)) continue;
+    if ((*cols)[1][i] != static_cast<double>(safety::StationState::running)) continue;
     t.push_back((*cols)[0][i]);
     ref.push_back((*cols)[2][i]);
     y.push_back((*cols)[3][i]);

@@ -1,5 +1,7 @@
 #include "app/rig_setup.hpp"
 
+#include <algorithm>
+
 #include "app/backends.hpp"
 #include "app/embedded_config.hpp"
 #include "rig/control/factory.hpp"
@@ -38,7 +40,15 @@ rt::Channel read_channel(config::Reader& r, std::size_t index, const rt::LoopCon
     auto ctl = r.child("controller");
     c.controller = control::make(ctl, context);
   }
-  if (auto lim = r.optional_child("limits")) c.limits = safety::read_channel_limits(*lim);
+  if (auto lim = r.optional_child("limits")) c.safety.limits = safety::read_limit_map(*lim);
+  if (auto v = r.optional_child("validity")) c.safety.validity = safety::read_validity_map(*v);
+  c.safety.used_signals = control::signal_bit(controlled_signal(c.controlled)) |
+                          (c.controller ? c.controller->feedbacks() : 0u);
+  if (auto stop = r.optional_child("stop")) {
+    c.stop_target = stop->number("target", Range::any(), 0.0);
+    c.stop_rate = stop->number("rate", Range::positive(), c.stop_rate);
+    stop->done();
+  }
   r.done();
   return c;
 }
@@ -48,6 +58,12 @@ rt::RunPlan read_run(config::Reader& r, RigSetup& setup) {
   plan.duration_s = r.number("duration_s", Range::positive(), 10.0);
   plan.fade_s = r.number("fade_s", Range::non_negative(), 0.5);
   plan.post_fault_s = r.number("post_fault_s", Range::non_negative(), 0.1);
+  if (auto seq = r.optional_child("sequence")) {
+    plan.low_s = seq->number("low_s", Range::non_negative(), plan.low_s);
+    plan.high_s = seq->number("high_s", Range::non_negative(), plan.high_s);
+    plan.hold_timeout_s = seq->number("hold_timeout_s", Range::positive(), plan.hold_timeout_s);
+    seq->done();
+  }
   setup.clock = r.choice<ClockKind>(
       "clock", {{"virtual", ClockKind::virtual_time}, {"real", ClockKind::real_time}},
       ClockKind::virtual_time);
@@ -71,6 +87,22 @@ void read_root(config::Reader& root, RigSetup& setup) {
   if (auto t = root.optional_child("telemetry"))
     setup.telemetry = telemetry::read_telemetry_config(*t);
   if (auto m = root.optional_child("metrics")) setup.metrics = telemetry::read_metrics_config(*m);
+
+  // A virtual-time run shares the CPU with whatever else runs, so its heartbeat may pause for
+  // reasons that are no stall of a real rig; unless configured, its watchdog is lenient.
+  setup.watchdog.timeout_s = setup.clock == ClockKind::real_time ? 0.1 : 2.0;
+  if (auto w = root.optional_child("watchdog")) setup.watchdog = safety::read_monitor_config(*w);
+  if (auto f = root.optional_child("flight_recorder")) {
+    setup.recorder = telemetry::read_flight_recorder_config(*f);
+    if (setup.recorder.post_trigger_s > setup.plan.post_fault_s) {
+      f->error("post_trigger_s", "must not exceed run.post_fault_s (" +
+                                     std::to_string(setup.plan.post_fault_s) +
+                                     " s): the run ends before the window after a trip fills");
+    }
+  } else {
+    setup.recorder.post_trigger_s =
+        std::min(setup.recorder.post_trigger_s, setup.plan.post_fault_s);
+  }
 
   auto channels = root.list("channels", 1, kMaxChannels);
   for (std::size_t i = 0; i < channels.size(); ++i) {

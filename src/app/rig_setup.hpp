@@ -13,6 +13,8 @@
 #include "rt/channel.hpp"
 #include "rt/cycle.hpp"
 #include "rt/loop.hpp"
+#include "safety/heartbeat_monitor.hpp"
+#include "telemetry/flight_recorder.hpp"
 #include "telemetry/telemetry_config.hpp"
 #include "telemetry/window.hpp"
 
@@ -29,6 +31,8 @@ struct RigSetup {
   std::string out_dir = "runs/latest";
   telemetry::TelemetryConfig telemetry;
   telemetry::MetricsConfig metrics;
+  safety::MonitorConfig watchdog;            // the RT heartbeat's non-RT monitor
+  telemetry::FlightRecorderConfig recorder;  // the last seconds before a trip
   std::vector<rt::Channel> channels;
   std::unique_ptr<hal::Backend> backend;
   std::vector<config::Error> errors;  // empty = valid

@@ -7,12 +7,25 @@
 #include "app/exit_codes.hpp"
 #include "app/metrics_report.hpp"
 #include "rt/clock.hpp"
+#include "safety/event_log.hpp"
+#include "safety/heartbeat_monitor.hpp"
 #include "telemetry/columns.hpp"
+#include "telemetry/flight_recorder.hpp"
 #include "telemetry/writer.hpp"
 
 namespace rig::app {
 
 namespace {
+
+// What the signal handlers reach while a run is in progress (null otherwise).
+struct ActiveRun {
+  rt::RunSequence* sequence;
+  safety::OutputGate* gate;
+  hal::Backend* backend;
+  rt::Loop* loop;
+};
+std::atomic<ActiveRun*> g_active{nullptr};
+static_assert(std::atomic<ActiveRun*>::is_always_lock_free);
 
 telemetry::Columns make_columns(const RigSetup& setup) {
   std::vector<telemetry::ChannelLayout> layout;
@@ -35,14 +48,31 @@ std::vector<std::string> header_comments(const RigSetup& setup) {
   return lines;
 }
 
+std::vector<std::string> channel_names(const RigSetup& setup) {
+  std::vector<std::string> names;
+  for (const auto& c : setup.channels) names.push_back(c.name);
+  return names;
+}
+
 }  // namespace
 
-RunResult run_rig(RigSetup& setup, const ProgressFn& progress, const std::atomic<bool>* abort,
-                  const WarnFn& warn) {
+void request_finish() noexcept {
+  if (ActiveRun* run = g_active.load()) run->sequence->finish();
+}
+
+void emergency_stop() noexcept {
+  if (ActiveRun* run = g_active.load()) {
+    run->gate->revoke(*run->backend);
+    run->loop->request_abort();
+  }
+}
+
+RunResult run_rig(RigSetup& setup, const ProgressFn& progress, const WarnFn& warn) {
   RunResult result;
   const std::filesystem::path out = setup.out_dir;
   result.telemetry_csv = out / "telemetry.csv";
   result.metrics_json = out / "metrics.json";
+  result.events_jsonl = out / "events.jsonl";
 
   if (const auto opened = setup.backend->open(); !opened) {
     result.exit_code = kExitHal;
@@ -67,7 +97,29 @@ RunResult run_rig(RigSetup& setup, const ProgressFn& progress, const std::atomic
     windows.push_back(telemetry::resolve_window(setup.metrics.window, setup.plan.duration_s,
                                                 c.reference->period_s()));
   }
-  rt::Cycle cycle(*setup.backend, setup.channels, &writer, setup.plan, windows);
+  rt::RunSequence sequence({setup.plan.low_s, setup.plan.high_s, setup.plan.duration_s,
+                            setup.plan.post_fault_s, setup.plan.hold_timeout_s});
+  safety::OutputGate gate;
+  safety::Heartbeat heartbeat;
+  safety::EventLog events(4096);
+  safety::EventLogWriter event_writer;
+  if (const auto started = event_writer.start(events, result.events_jsonl, channel_names(setup));
+      !started) {
+    writer.stop();
+    setup.backend->close();
+    result.exit_code = kExitIo;
+    result.error = "cannot write events: " + started.reason;
+    return result;
+  }
+  telemetry::FlightRecorder recorder(setup.recorder, setup.loop.period_s);
+  rt::CycleIo io;
+  io.telemetry = &writer;
+  io.events = &events;
+  io.gate = &gate;
+  io.heartbeat = &heartbeat;
+  io.recorder = &recorder;
+  io.sequence = &sequence;
+  rt::Cycle cycle(*setup.backend, setup.channels, io, setup.plan, windows);
   std::unique_ptr<rt::Clock> clock;
   if (setup.clock == ClockKind::virtual_time) {
     clock = std::make_unique<rt::VirtualClock>();
@@ -75,6 +127,25 @@ RunResult run_rig(RigSetup& setup, const ProgressFn& progress, const std::atomic
     clock = std::make_unique<rt::MonotonicClock>();
   }
   rt::Loop loop(setup.loop, *clock, cycle);
+  safety::HeartbeatMonitor monitor;
+  if (const auto started = monitor.start(heartbeat, gate, *setup.backend, setup.watchdog);
+      !started) {
+    event_writer.stop();
+    writer.stop();
+    setup.backend->close();
+    result.exit_code = kExitHal;
+    result.error = "cannot start the heartbeat watchdog: " + started.reason;
+    return result;
+  }
+  ActiveRun active{&sequence, &gate, setup.backend.get(), &loop};
+  g_active.store(&active);
+  const auto dump_flight_recording = [&] {
+    if (!recorder.frozen() || !result.flight_recording.empty()) return;
+    result.flight_recording = out / "flight-recorder.csv";
+    if (const auto dumped = recorder.dump(result.flight_recording, writer.columns()); !dumped) {
+      result.error = "flight recorder: " + dumped.reason;
+    }
+  };
 
   std::atomic<bool> configured{false};
   std::atomic<bool> finished{false};
@@ -89,8 +160,10 @@ RunResult run_rig(RigSetup& setup, const ProgressFn& progress, const std::atomic
     if (realtime) loop.run();
     finished.store(true, std::memory_order_release);
   });
-  const double total_s = setup.plan.duration_s + setup.plan.fade_s;
+  const double total_s =
+      setup.plan.low_s + setup.plan.high_s + setup.plan.duration_s + setup.plan.fade_s;
   bool warned = false;
+  int polls = 0;
   while (!finished.load(std::memory_order_acquire)) {
     if (!warned && configured.load(std::memory_order_acquire)) {
       if (warn) {
@@ -98,14 +171,22 @@ RunResult run_rig(RigSetup& setup, const ProgressFn& progress, const std::atomic
       }
       warned = true;
     }
-    std::this_thread::sleep_for(std::chrono::milliseconds(100));
-    if (abort != nullptr && abort->load()) loop.request_abort();
-    if (progress) progress(loop.progress_t_s(), total_s);
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    dump_flight_recording();
+    if (progress && ++polls % 5 == 0) progress(loop.progress_t_s(), total_s);
   }
   rt_thread.join();
+  g_active.store(nullptr);
+  monitor.stop();
+  dump_flight_recording();
+  event_writer.stop();
   writer.stop();
   setup.backend->safe();
   setup.backend->close();
+  result.events = event_writer.events();
+  result.dropped_events = events.dropped();
+  result.rt_stalled = monitor.stalled();
+  result.final_state = cycle.state();
 
   result.warnings = outcome.warnings;
   if (!realtime) {
@@ -115,7 +196,7 @@ RunResult run_rig(RigSetup& setup, const ProgressFn& progress, const std::atomic
   }
   result.stats = loop.stats();
   result.trip = cycle.interlock().first_trip();
-  result.duration_s = cycle.last_sample().t_s;
+  result.duration_s = cycle.test_time_s();
   result.records_written = writer.written();
   result.dropped_records = writer.dropped();
   result.final_command = cycle.last_command();

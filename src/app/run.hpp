@@ -12,6 +12,7 @@
 
 #include "app/rig_setup.hpp"
 #include "rt/loop.hpp"
+#include "safety/event.hpp"
 #include "safety/interlock.hpp"
 #include "telemetry/metrics.hpp"
 
@@ -38,6 +39,12 @@ struct RunResult {
   std::uint64_t dropped_records = 0;
   std::filesystem::path telemetry_csv;
   std::filesystem::path metrics_json;
+  std::filesystem::path events_jsonl;
+  std::filesystem::path flight_recording;  // empty when nothing tripped
+  std::vector<safety::Event> events;
+  std::uint64_t dropped_events = 0;
+  safety::StationState final_state = safety::StationState::safe;
+  bool rt_stalled = false;   // the heartbeat watchdog took the outputs
   CommandSet final_command;  // what the HAL was last told (safe after every run)
 };
 
@@ -48,8 +55,14 @@ using ProgressFn = std::function<void(double t_s, double total_s)>;
 // set-up warning (realtime: ignore), so the operator reads it before the run, not after.
 using WarnFn = std::function<void(const std::string&)>;
 
-// Runs `setup` (which must be ok()). `abort` may be set from a signal handler to stop early.
-RunResult run_rig(RigSetup& setup, const ProgressFn& progress = {},
-                  const std::atomic<bool>* abort = nullptr, const WarnFn& warn = {});
+// Runs `setup` (which must be ok()).
+RunResult run_rig(RigSetup& setup, const ProgressFn& progress = {}, const WarnFn& warn = {});
+
+// Async-signal-safe, for the first SIGINT/SIGTERM: the run in progress (if any) ends the orderly
+// way: a running test ramps down (STOPPING), the hydraulics go low and off, telemetry is flushed.
+void request_finish() noexcept;
+// Async-signal-safe, for the second signal and for the outermost error handler: the outputs of
+// the run in progress go safe at once (the RT thread loses them) and the run ends in FAULT.
+void emergency_stop() noexcept;
 
 }  // namespace rig::app

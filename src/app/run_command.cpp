@@ -15,9 +15,15 @@ namespace rig::app {
 
 namespace {
 
-std::atomic<bool> g_abort{false};
+// First SIGINT/SIGTERM: the orderly end (stop ramp, depressurise, flush). Second: outputs safe
+// at once. Both calls are async-signal-safe (atomics and the HAL's safe()).
+std::atomic<int> g_signals{0};
 extern "C" void on_signal(int) {
-  g_abort.store(true);
+  if (g_signals.fetch_add(1) == 0) {
+    request_finish();
+  } else {
+    emergency_stop();
+  }
 }
 
 }  // namespace
@@ -53,7 +59,8 @@ int run_command(const RunOptions& options) {
     if (status_line) std::fprintf(stderr, "\r%*s\r", 80, "");
     spdlog::warn("{}", w);
   };
-  const RunResult result = run_rig(setup, progress, &g_abort, warn);
+  g_signals.store(0);
+  const RunResult result = run_rig(setup, progress, warn);
   if (status_line) std::fprintf(stderr, "\r%*s\r", 80, "");
   std::signal(SIGINT, SIG_DFL);
   std::signal(SIGTERM, SIG_DFL);

@@ -100,6 +100,11 @@ class Nlc final : public Controller {
   // Returns error (state untouched) when a used signal is non-finite or invalid.
   [[nodiscard]] StepStatus step(const StepInput& in, ChannelCommand& out) noexcept override;
   [[nodiscard]] std::span<const std::string_view> internal_names() const noexcept override;
+  [[nodiscard]] std::uint32_t feedbacks() const noexcept override {
+    const std::uint32_t pressures = signal_bit(Signal::position) | signal_bit(Signal::pressure_a) |
+                                    signal_bit(Signal::pressure_b);
+    return p_.variant == NlcVariant::load_force ? pressures | signal_bit(Signal::force) : pressures;
+  }
   void internals(std::span<double> out) const noexcept override;
 
   // The sign of the last net command (i - i_voff): -1, 0 (after reset) or +1.

@@ -134,6 +134,10 @@ class Pid final : public Controller {
   // invalid (the controlled signal; both chamber pressures when delta_p_gain != 0) or dt <= 0.
   [[nodiscard]] StepStatus step(const StepInput& in, ChannelCommand& out) noexcept override;
   [[nodiscard]] std::span<const std::string_view> internal_names() const noexcept override;
+  [[nodiscard]] std::uint32_t feedbacks() const noexcept override {
+    return g_.delta_p_gain != 0.0 ? signal_bit(Signal::pressure_a) | signal_bit(Signal::pressure_b)
+                                  : 0u;
+  }
   void internals(std::span<double> out) const noexcept override;
 
   [[nodiscard]] double integrator_V() const noexcept { return integrator_V_; }

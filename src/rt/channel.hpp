@@ -2,13 +2,14 @@
 // Everything the loop owns for one actuator channel, resolved once at configure time: nothing is
 // looked up by name per cycle.
 
+#include <limits>
 #include <memory>
 #include <string>
 
 #include "rig/control/controller.hpp"
 #include "rig/estimate.hpp"
 #include "rig/trajectory.hpp"
-#include "safety/interlock.hpp"
+#include "safety/channel_safety.hpp"
 
 namespace rig::rt {
 
@@ -19,8 +20,12 @@ struct Channel {
   std::unique_ptr<Trajectory> reference;  // the controlled variable's trajectory
   std::unique_ptr<Trajectory> far_end;    // prescribed far-end motion, m (null = none)
   estimate::FilterConfig velocity_filter;
-  safety::ChannelLimits limits;
-  double valve_limit_V = 10.0;  // saturation always applied to the valve command
+  safety::ChannelSafety safety;  // limit detectors, validity checks, the controller's feedbacks
+  double valve_limit_V = 10.0;   // saturation always applied to the valve command
+  // Where a stop ramps the reference to, in the controlled variable's unit, and how fast
+  // (unit/s; infinity = over run.fade_s).
+  double stop_target = 0.0;
+  double stop_rate = std::numeric_limits<double>::infinity();
 };
 
 }  // namespace rig::rt

@@ -4,134 +4,222 @@
 #include <cmath>
 
 #include "rt/clock.hpp"
-#include "rt/fade.hpp"
+#include "telemetry/flight_recorder.hpp"
 
 namespace rig::rt {
 
+using safety::Action;
+using safety::Command;
 using safety::FaultCode;
+using safety::StationState;
 
-Cycle::Cycle(hal::Backend& hal, std::vector<Channel>& channels, telemetry::Writer* telemetry,
+namespace {
+
+std::vector<safety::ChannelSafety> safety_of(const std::vector<Channel>& channels) {
+  std::vector<safety::ChannelSafety> out;
+  for (const auto& c : channels) out.push_back(c.safety);
+  return out;
+}
+
+}  // namespace
+
+Cycle::Cycle(hal::Backend& hal, std::vector<Channel>& channels, const CycleIo& io,
              const RunPlan& plan, const std::vector<telemetry::Window>& metric_windows)
-    : hal_(hal), channels_(channels), telemetry_(telemetry), plan_(plan) {
+    : hal_(hal),
+      channels_(channels),
+      io_(io),
+      plan_(plan),
+      supervisor_(safety_of(channels), io.events),
+      program_(channels, plan.fade_s) {
   for (std::size_t i = 0; i < channels_.size(); ++i) {
     estimators_[i].configure(channels_[i].velocity_filter, plan_.period_s);
     if (i < metric_windows.size()) metrics_[i] = telemetry::MetricsAccumulator(metric_windows[i]);
   }
+  if (io_.sequence != nullptr) start_t_s_ = io_.sequence->start_s();
 }
 
 void Cycle::arm(double t_s) noexcept {
-  arm_t_s_ = t_s;
   sample_.t_s = t_s;
+  stamp_ = {t_s - start_t_s_, 0};
   if (hal_.read(sample_) != StepStatus::ok) {
-    interlock_.trip({FaultCode::hal_read, 0, 0.0, 0.0, 0.0});
-    go_safe();
+    supervisor_.trip({FaultCode::hal_read, 0, stamp_.t_s, 0.0, 0.0}, stamp_);
+  }
+  for (std::size_t i = 0; i < channels_.size(); ++i) estimators_[i].reset(sample_.ch[i]);
+}
+
+void Cycle::apply(Command c) noexcept {
+  const StationState before = supervisor_.state();
+  const bool revoked = io_.gate != nullptr && io_.gate->revoked();
+  const auto decision = supervisor_.request(c, stamp_, revoked);
+  if (!decision.accepted) {
+    if (io_.sequence != nullptr) io_.sequence->refused();
     return;
   }
-  for (std::size_t i = 0; i < channels_.size(); ++i) {
-    estimators_[i].reset(sample_.ch[i]);
-    channels_[i].controller->reset(sample_.ch[i]);
+  switch (c) {
+    case Command::hydraulics_low:
+      if (before == StationState::safe) {
+        // The loop closes now: controllers start from the measured state, the reference holds
+        // the measured value (bumpless).
+        program_.hold_at_measured(sample_);
+        for (std::size_t i = 0; i < channels_.size(); ++i) {
+          channels_[i].controller->reset(sample_.ch[i]);
+        }
+      }
+      break;
+    case Command::start:
+      program_.start();
+      start_t_s_ = sample_.t_s;
+      stamp_.t_s = 0.0;
+      break;
+    case Command::hold:
+      program_.hold();
+      break;
+    case Command::resume:
+      program_.resume();
+      break;
+    case Command::stop:
+      program_.stop();
+      break;
+    case Command::hydraulics_off:
+    case Command::hydraulics_high:
+    case Command::reset:
+      break;
   }
 }
 
-void Cycle::compute_commands(double tau_s) noexcept {
-  const double fade_tau = tau_s - plan_.duration_s;
+void Cycle::apply_action(Action a) noexcept {
+  if (supervisor_.state() != StationState::running) return;
+  if (a == Action::stop) apply(Command::stop);
+  if (a == Action::hold && !supervisor_.held()) apply(Command::hold);
+}
+
+void Cycle::compute_commands() noexcept {
+  Action worst = Action::none;
+  const auto keep = [&worst](Action a) {
+    if (safety::more_severe(a, worst)) worst = a;
+  };
+  const bool closed = safety::loop_closed(supervisor_.state());
   for (std::size_t i = 0; i < channels_.size(); ++i) {
     Channel& c = channels_[i];
-    ChannelReference& r = reference_.ch[i];
-    r.target = fade_out(c.reference->at(tau_s), fade_tau, plan_.fade_s);
-    r.far_end = c.far_end ? fade_out(c.far_end->at(tau_s), fade_tau, plan_.fade_s) : Derivatives{};
-
-    const auto ch = static_cast<std::uint8_t>(i);
     const ChannelSample& y = sample_.ch[i];
-    interlock_.check_limits(ch, y, c.limits, tau_s);
-    if (!y.valid(controlled_signal(c.controlled))) {
-      // A controller never works on an invalid feedback silently.
-      interlock_.trip(
-          {FaultCode::invalid_feedback, ch, tau_s, controlled_value(y, c.controlled), 0.0});
-    }
+    const double e = reference_.ch[i].target.value - controlled_value(y, c.controlled);
+    keep(supervisor_.check_measured(i, y, e, stamp_));
 
     ChannelCommand& u = command_.ch[i];
-    u.far_end = r.far_end;
-    const control::StepInput in{y, r, tau_s, plan_.period_s};
+    u = {};
+    u.far_end = reference_.ch[i].far_end;
+    if (!closed || !safety::loop_closed(supervisor_.state())) continue;
+    const auto ch = static_cast<std::uint8_t>(i);
+    const control::StepInput in{y, reference_.ch[i], stamp_.t_s, plan_.period_s};
     if (c.controller->step(in, u) != StepStatus::ok) {
-      interlock_.trip({FaultCode::controller_error, ch, tau_s, 0.0, 0.0});
+      supervisor_.trip({FaultCode::controller_error, ch, stamp_.t_s, 0.0, 0.0}, stamp_);
     }
     if (!std::isfinite(u.valve_V) || !std::isfinite(u.drive_speed_radps)) {
-      interlock_.trip({FaultCode::non_finite_command, ch, tau_s, u.valve_V, 0.0});
+      supervisor_.trip({FaultCode::non_finite_command, ch, stamp_.t_s, u.valve_V, 0.0}, stamp_);
     }
+    keep(supervisor_.check_command(i, u, stamp_));
     // Shaping: the valve saturation is always applied, whatever the controller asked for.
     u.valve_V = std::clamp(u.valve_V, -c.valve_limit_V, c.valve_limit_V);
   }
+  apply_action(worst);
 }
 
-void Cycle::go_safe() noexcept {
-  hal_.safe();
-  for (std::size_t i = 0; i < channels_.size(); ++i) {
-    ChannelCommand& u = command_.ch[i];
-    u.valve_V = 0.0;
-    u.drive_speed_radps = 0.0;
-    // The far-end actuator holds where it is.
-    u.far_end = {u.far_end.value, 0.0, 0.0, 0.0};
+void Cycle::write_outputs() noexcept {
+  const StationState state = supervisor_.state();
+  const bool power_off = supervisor_.interlock().faulted() &&
+                         supervisor_.interlock().first_trip().action == Action::power_off;
+  const bool revoked = io_.gate != nullptr && io_.gate->revoked();
+  if (!safety::loop_closed(state)) {
+    for (std::size_t i = 0; i < channels_.size(); ++i) {
+      ChannelCommand& u = command_.ch[i];
+      // The far-end actuator holds where it is.
+      u = {0.0, 0.0, {sample_.ch[i].far_end_position_m, 0.0, 0.0, 0.0}};
+    }
+  }
+  command_.station.hydraulics = safety::hydraulics_of(state);
+  if (power_off || revoked) {
+    hal_.safe();  // the watchdog output stops toggling: the safety relay drops
+    return;
+  }
+  toggle_ = !toggle_;
+  command_.station.watchdog_toggle = toggle_;
+  const bool ok = io_.gate != nullptr
+                      ? io_.gate->write_through(hal_, command_) == safety::GatedWrite::written
+                      : hal_.write(command_) == StepStatus::ok;
+  if (!ok) {
+    if (io_.gate != nullptr && io_.gate->revoked()) {
+      supervisor_.trip({FaultCode::rt_stall, 0, stamp_.t_s, 0.0, 0.0}, stamp_);
+    } else {
+      supervisor_.trip({FaultCode::hal_write, 0, stamp_.t_s, 0.0, 0.0}, stamp_);
+    }
+    hal_.safe();
   }
 }
 
-Phase Cycle::step(double t_s, std::uint64_t cycle, std::int64_t wake_mono_ns,
-                  double latency_us) noexcept {
-  if (phase_ == Phase::done) return phase_;
-  const double tau = t_s - arm_t_s_;
+bool Cycle::step(double t_s, std::uint64_t cycle, std::int64_t wake_mono_ns,
+                 double latency_us) noexcept {
+  stamp_ = {t_s - start_t_s_, cycle};
   sample_.t_s = t_s;
   sample_.cycle = cycle;
-  if (hal_.read(sample_) != StepStatus::ok) {
-    interlock_.trip({FaultCode::hal_read, 0, tau, 0.0, 0.0});
+  if (io_.gate != nullptr && io_.gate->revoked()) {
+    // The heartbeat watchdog took the outputs while this thread was away.
+    supervisor_.trip({FaultCode::rt_stall, 0, stamp_.t_s, 0.0, 0.0}, stamp_);
   }
+  if (hal_.read(sample_) != StepStatus::ok) {
+    supervisor_.trip({FaultCode::hal_read, 0, stamp_.t_s, 0.0, 0.0}, stamp_);
+  }
+  supervisor_.validate(sample_, plan_.period_s, stamp_);
   for (std::size_t i = 0; i < channels_.size(); ++i) estimators_[i].update(sample_.ch[i]);
 
-  const bool was_faulted = interlock_.faulted();
-  if (!was_faulted) compute_commands(tau);
-
-  if (interlock_.faulted()) {
-    // Same cycle as the detection: the valve goes to null before this cycle ends.
-    go_safe();
-    if (phase_ != Phase::fault) {
-      phase_ = Phase::fault;
-      fault_t_s_ = tau;
-    }
-  } else if (hal_.write(command_) != StepStatus::ok) {
-    interlock_.trip({FaultCode::hal_write, 0, tau, 0.0, 0.0});
-    go_safe();
-    phase_ = Phase::fault;
-    fault_t_s_ = tau;
+  if (pending_) {
+    apply(*pending_);
+    pending_.reset();
   }
+  if (io_.sequence != nullptr) {
+    if (const auto c =
+            io_.sequence->next(t_s, program_.time_s(), supervisor_.state(), supervisor_.held())) {
+      apply(*c);
+    }
+  }
+  program_.evaluate(plan_.period_s, reference_);
+  if (supervisor_.state() == StationState::stopping && program_.settled()) {
+    supervisor_.stop_finished(stamp_);
+  }
+  compute_commands();
+  // A fault latched this cycle, or since the last one (the loop's watchdogs trip between
+  // cycles): the valve goes to null before this cycle ends.
+  const bool new_fault = supervisor_.interlock().faulted() && !fault_handled_;
+  if (new_fault) hal_.safe();
+  write_outputs();
+  if (supervisor_.interlock().faulted() && !fault_handled_) {
+    fault_handled_ = true;
+    if (io_.recorder != nullptr) io_.recorder->trigger();
+  }
+  if (!supervisor_.interlock().faulted()) fault_handled_ = false;  // an operator reset
 
-  if (phase_ != Phase::fault) {
+  const StationState state = supervisor_.state();
+  if (state == StationState::running || state == StationState::stopping) {
     for (std::size_t i = 0; i < channels_.size(); ++i) {
       const double e =
           reference_.ch[i].target.value - controlled_value(sample_.ch[i], channels_[i].controlled);
-      metrics_[i].update(tau, e);
+      metrics_[i].update(stamp_.t_s, e);
     }
   }
 
   record_.compute_us = 1e-3 * static_cast<double>(monotonic_ns() - wake_mono_ns);
-  fill_record(tau, cycle, latency_us);
-  if (telemetry_ != nullptr) (void)telemetry_->push(record_);
-
-  if (phase_ == Phase::fault) {
-    if (tau - fault_t_s_ >= plan_.post_fault_s) phase_ = Phase::done;
-  } else if (tau >= plan_.duration_s + plan_.fade_s) {
-    go_safe();
-    phase_ = Phase::done;
-  } else {
-    phase_ = tau >= plan_.duration_s ? Phase::fading : Phase::running;
-  }
-  return phase_;
+  fill_record(cycle, latency_us);
+  if (io_.telemetry != nullptr) (void)io_.telemetry->push(record_);
+  if (io_.recorder != nullptr) io_.recorder->record(record_);
+  if (io_.heartbeat != nullptr) io_.heartbeat->beat(wake_mono_ns);
+  return io_.sequence != nullptr && io_.sequence->done();
 }
 
-void Cycle::fill_record(double t_s, std::uint64_t cycle, double latency_us) noexcept {
-  record_.t_s = t_s;
+void Cycle::fill_record(std::uint64_t cycle, double latency_us) noexcept {
+  record_.t_s = stamp_.t_s;
   record_.cycle = cycle;
   record_.latency_us = latency_us;
-  record_.state = static_cast<std::uint8_t>(phase_);
-  record_.fault = static_cast<std::uint8_t>(interlock_.first_trip().code);
+  record_.state = static_cast<std::uint8_t>(supervisor_.state());
+  record_.fault = static_cast<std::uint8_t>(supervisor_.interlock().first_trip().code);
   for (std::size_t i = 0; i < channels_.size(); ++i) {
     auto& rec = record_.ch[i];
     rec.reference = reference_.ch[i].target.value;

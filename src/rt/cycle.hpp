@@ -1,76 +1,122 @@
 #pragma once
-// One control cycle's data flow (ARCHITECTURE.md): read -> estimate -> reference -> interlocks ->
-// controller -> shape -> write -> telemetry. Timing lives in Loop; this class does the work of
-// one tick so benchmarks and tests can drive it directly.
+// One control cycle's data flow (ARCHITECTURE.md): read -> supervisor.validate -> estimate ->
+// operator commands -> program (reference) -> supervisor limits -> controller -> shape ->
+// supervisor command limits -> gated write -> telemetry, flight recorder, heartbeat. Timing lives
+// in Loop; this class does the work of one tick so benchmarks and tests drive it directly.
+//
+// Outputs per station state: with the loop closed (HYDRAULICS_*, RUNNING, STOPPING) the
+// controller's command and the state's hydraulics; in SAFE and after an interlock, valve null and
+// hydraulics off written every cycle with the watchdog output still toggling (the loop is
+// healthy); after a power_off trip (e-stop grade) and whenever the gate is revoked, hal.safe()
+// every cycle, so the watchdog output stops and the external safety relay drops. The cycle that
+// detects a fault drives hal.safe() before it ends.
 
 #include <array>
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 #include "rig/estimate.hpp"
 #include "rig/hal/backend.hpp"
 #include "rt/channel.hpp"
-#include "safety/interlock.hpp"
+#include "rt/program.hpp"
+#include "rt/run_sequence.hpp"
+#include "safety/event.hpp"
+#include "safety/heartbeat.hpp"
+#include "safety/output_gate.hpp"
+#include "safety/supervisor.hpp"
 #include "telemetry/metrics.hpp"
 #include "telemetry/record.hpp"
 #include "telemetry/writer.hpp"
 
+namespace rig::telemetry {
+class FlightRecorder;
+}
+
 namespace rig::rt {
 
-// The shape of one test run, in test time (s since arm).
+// The shape of one test run.
 struct RunPlan {
-  double duration_s = 10.0;   // follow the reference this long
-  double fade_s = 0.5;        // then fade the reference (and far-end motion) to zero
+  double duration_s = 10.0;   // follow the reference this long (program time)
+  double fade_s = 0.5;        // blend length of start, hold, resume and the end-of-test stop
   double post_fault_s = 0.1;  // after a fault, keep recording (outputs safe) this long
   double period_s = 1e-3;
+  double low_s = 0.1;           // the run sequence's dwell at low pressure
+  double high_s = 0.3;          // ... and at high pressure before the start
+  double hold_timeout_s = 5.0;  // a one-shot run stops a test held this long
 };
 
-enum class Phase : std::uint8_t { running = 1, fading = 2, done = 3, fault = 4 };
+// What the cycle reports to besides the HAL; every member may be null.
+struct CycleIo {
+  telemetry::Writer* telemetry = nullptr;
+  safety::EventSink* events = nullptr;
+  safety::OutputGate* gate = nullptr;
+  safety::Heartbeat* heartbeat = nullptr;
+  telemetry::FlightRecorder* recorder = nullptr;
+  RunSequence* sequence = nullptr;  // the one-shot run's operator; null = commands only
+};
 
 class Cycle {
  public:
-  // Non-RT. `channels` and `telemetry` must outlive the cycle; telemetry may be null.
-  Cycle(hal::Backend& hal, std::vector<Channel>& channels, telemetry::Writer* telemetry,
-        const RunPlan& plan, const std::vector<telemetry::Window>& metric_windows);
+  // Non-RT. `channels` and everything in `io` must outlive the cycle.
+  Cycle(hal::Backend& hal, std::vector<Channel>& channels, const CycleIo& io, const RunPlan& plan,
+        const std::vector<telemetry::Window>& metric_windows);
 
-  // RT. Reads a first sample at t_s and resets estimators and controllers from it (bumpless
-  // start). Faults if the read fails.
+  // RT. Reads a first sample at loop time t_s and resets the estimators from it. Faults if the
+  // read fails.
   void arm(double t_s) noexcept;
   // RT. One cycle at loop time t_s. wake_mono_ns is the real CLOCK_MONOTONIC time the cycle
-  // began (compute time is measured from it even on virtual time). Returns the phase after it.
-  Phase step(double t_s, std::uint64_t cycle, std::int64_t wake_mono_ns,
-             double latency_us) noexcept;
-  // RT. Latches a fault raised outside the cycle (e.g. the loop's overrun budget).
-  void trip(const safety::Trip& t) noexcept { interlock_.trip(t); }
+  // began (compute time is measured from it even on virtual time). Returns true once the run
+  // sequence is done (never without one).
+  bool step(double t_s, std::uint64_t cycle, std::int64_t wake_mono_ns, double latency_us) noexcept;
+  // RT (the RT thread, between steps). An operator command applied at the next step.
+  void command(safety::Command c) noexcept { pending_ = c; }
+  // RT. Latches a fault raised outside the cycle (the loop's overrun watchdogs, an abort).
+  void trip(safety::Trip t) noexcept {
+    t.t_s = stamp_.t_s;
+    supervisor_.trip(t, stamp_);
+  }
 
-  [[nodiscard]] Phase phase() const noexcept { return phase_; }
-  [[nodiscard]] const safety::Interlock& interlock() const noexcept { return interlock_; }
+  [[nodiscard]] const safety::Supervisor& supervisor() const noexcept { return supervisor_; }
+  [[nodiscard]] safety::StationState state() const noexcept { return supervisor_.state(); }
+  [[nodiscard]] const safety::Interlock& interlock() const noexcept {
+    return supervisor_.interlock();
+  }
   [[nodiscard]] const telemetry::MetricsAccumulator& metrics(std::size_t ch) const noexcept {
     return metrics_[ch];
   }
   [[nodiscard]] const Sample& last_sample() const noexcept { return sample_; }
   [[nodiscard]] const CommandSet& last_command() const noexcept { return command_; }
+  [[nodiscard]] const ReferenceSet& last_reference() const noexcept { return reference_; }
   [[nodiscard]] double last_compute_us() const noexcept { return record_.compute_us; }
+  // Test time of the last step: loop time since the test's start (negative before it).
+  [[nodiscard]] double test_time_s() const noexcept { return stamp_.t_s; }
+  [[nodiscard]] const Program& program() const noexcept { return program_; }
 
  private:
-  void compute_commands(double tau_s) noexcept;
-  void go_safe() noexcept;
-  void fill_record(double t_s, std::uint64_t cycle, double latency_us) noexcept;
+  void apply(safety::Command c) noexcept;
+  void apply_action(safety::Action a) noexcept;
+  void compute_commands() noexcept;
+  void write_outputs() noexcept;
+  void fill_record(std::uint64_t cycle, double latency_us) noexcept;
 
   hal::Backend& hal_;
   std::vector<Channel>& channels_;
-  telemetry::Writer* telemetry_;
+  CycleIo io_;
   RunPlan plan_;
+  safety::Supervisor supervisor_;
+  Program program_;
   std::array<estimate::ChannelEstimator, kMaxChannels> estimators_{};
   std::array<telemetry::MetricsAccumulator, kMaxChannels> metrics_{};
-  safety::Interlock interlock_;
   Sample sample_;
   ReferenceSet reference_;
   CommandSet command_;
   telemetry::Record record_;
-  double arm_t_s_ = 0.0;
-  double fault_t_s_ = 0.0;
-  Phase phase_ = Phase::running;
+  safety::Stamp stamp_;
+  std::optional<safety::Command> pending_;
+  double start_t_s_ = 0.0;  // loop time of the test's start (planned until it happens)
+  bool toggle_ = false;
+  bool fault_handled_ = false;  // the latched fault's safe() and recorder trigger are done
 };
 
 }  // namespace rig::rt

@@ -5,6 +5,7 @@
 
 #include <atomic>
 #include <cstdint>
+#include <vector>
 
 #include "rig/config.hpp"
 #include "rt/clock.hpp"
@@ -24,10 +25,13 @@ struct LoopConfig {
   RealtimeRequest realtime;
   OverrunPolicy overrun = OverrunPolicy::skip;
   std::uint32_t max_consecutive_overruns = 10;  // this many in a row latch a fault
+  // More than this many overruns within any one second latch a fault (0 = no budget): scattered
+  // overruns that never come in a row still mean the rig is not being controlled at its rate.
+  std::uint32_t max_overruns_per_s = 50;
 };
 
 // Reads the `loop:` map: {period_s, priority, cpu, realtime: enforce|ignore, stack_prefault_kB,
-// overrun: {policy: skip|catch_up, max_consecutive}}.
+// overrun: {policy: skip|catch_up, max_consecutive, max_per_second}}.
 LoopConfig read_loop_config(config::Reader& r);
 
 struct LoopStats {
@@ -43,6 +47,8 @@ class Loop {
   Loop(const LoopConfig& config, Clock& clock, Cycle& cycle);
 
   // RT (call on the RT thread, after apply_realtime). Arms and runs cycles until the run is done.
+  // Deadline overruns count against two watchdogs: max_consecutive in a row and
+  // max_overruns_per_s within any sliding second; either latches a fault.
   void run() noexcept;
   // Any thread: ask the loop to fault the rig and finish (operator abort, SIGINT).
   void request_abort() noexcept { abort_.store(true, std::memory_order_relaxed); }
@@ -58,6 +64,8 @@ class Loop {
   Clock& clock_;
   Cycle& cycle_;
   LoopStats stats_;
+  // The last second of cycles, one flag per cycle: was it an overrun? (sliding budget window)
+  std::vector<std::uint8_t> overrun_window_;
   std::atomic<bool> abort_{false};
   std::atomic<double> progress_t_s_{0.0};
 };

@@ -46,4 +46,13 @@ static_assert(std::is_trivially_copyable_v<Event>);
 
 [[nodiscard]] std::string_view name(EventKind k) noexcept;  // "limit_tripped", ...
 
+// Where the RT side sends its events (an SPSC ring in the daemon, a vector in tests). push() is
+// RT-safe: it never blocks or allocates; an event that does not fit is counted by the sink.
+class EventSink {
+ public:
+  virtual ~EventSink() = default;
+  // False when the event did not fit (the sink counts it).
+  virtual bool push(const Event& e) noexcept = 0;
+};
+
 }  // namespace rig::safety

@@ -39,13 +39,13 @@
 
 namespace rig::safety {
 
-class EventLog {
+class EventLog final : public EventSink {
  public:
   // Non-RT. Allocates `capacity` slots (rounded up to a power of two).
   explicit EventLog(std::size_t capacity) : ring_(capacity) {}
 
   // RT, the one producer thread. False (and counted) when the ring is full.
-  bool push(const Event& event) noexcept {
+  bool push(const Event& event) noexcept override {
     if (ring_.try_push(event)) return true;
     dropped_.fetch_add(1, std::memory_order_relaxed);
     return false;

@@ -24,10 +24,9 @@ enum class FaultCode : std::uint8_t {
   overrun_budget,      // too many deadline overruns within one second
   hal_read,
   hal_write,
-  operator_abort,   // a second SIGINT/SIGTERM, or an abort request
-  estop_open,       // the external e-stop chain opened
-  rt_stall,         // the RT heartbeat stopped: the non-RT watchdog drove the outputs safe
-  hydraulics_lost,  // supply pressure gone while the loop was closed
+  operator_abort,  // a second SIGINT/SIGTERM, or an abort request
+  estop_open,      // the external e-stop chain opened
+  rt_stall,        // the RT heartbeat stopped: the non-RT watchdog drove the outputs safe
 };
 
 // A sentence for people ("force limit") and the identifier for files ("force_limit").
@@ -44,37 +43,11 @@ struct Trip {
   Action action = Action::interlock;    // interlock or power_off
 };
 
-// Transitional: the per-channel force/position limits of the first cut, until the limit
-// detectors (safety/limit_detector.hpp) replace them.
-struct Limit {
-  double lower = -1e300;
-  double upper = 1e300;
-  [[nodiscard]] bool inside(double v) const noexcept { return v >= lower && v <= upper; }
-};
-struct ChannelLimits {
-  Limit force_N;
-  Limit position_m;
-};
-
-}  // namespace rig::safety
-namespace rig::config {
-class Reader;
-}
-namespace rig::safety {
-ChannelLimits read_channel_limits(config::Reader& r);
-
 class Interlock {
  public:
   // RT. Latches the first trip; later calls while faulted are ignored.
   void trip(const Trip& t) noexcept {
     if (!faulted()) first_ = t;
-  }
-  void check_limits(std::uint8_t channel, const ChannelSample& y, const ChannelLimits& limits,
-                    double t_s) noexcept {
-    if (y.valid(Signal::force) && !limits.force_N.inside(y.force_N)) {
-      trip({FaultCode::limit, channel, t_s, y.force_N,
-            y.force_N > limits.force_N.upper ? limits.force_N.upper : limits.force_N.lower});
-    }
   }
   [[nodiscard]] bool faulted() const noexcept { return first_.code != FaultCode::none; }
   [[nodiscard]] const Trip& first_trip() const noexcept { return first_; }

@@ -31,8 +31,6 @@ std::string_view describe(FaultCode code) noexcept {
       return "e-stop chain open";
     case FaultCode::rt_stall:
       return "real-time loop stalled (heartbeat watchdog)";
-    case FaultCode::hydraulics_lost:
-      return "supply pressure lost";
   }
   return "unknown";
 }
@@ -63,8 +61,6 @@ std::string_view code_name(FaultCode code) noexcept {
       return "estop_open";
     case FaultCode::rt_stall:
       return "rt_stall";
-    case FaultCode::hydraulics_lost:
-      return "hydraulics_lost";
   }
   return "unknown";
 }

@@ -36,6 +36,7 @@ Decision refuse(StationState state, std::string_view why) noexcept {
 Decision pressurise(StationState state, StationState next, const Conditions& c) noexcept {
   if (!c.estop_closed) return refuse(state, "the e-stop chain is open");
   if (!c.feedbacks_valid) return refuse(state, "a feedback the controller uses is invalid");
+  if (!c.trip_conditions_clear) return refuse(state, "a trip condition is still present");
   return accept(next);
 }
 

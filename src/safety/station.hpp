@@ -52,9 +52,9 @@ enum class Command : std::uint8_t {
 // What the supervisor knows when a command arrives.
 struct Conditions {
   bool estop_closed = true;
-  bool feedbacks_valid = true;      // every signal an active controller uses is valid
+  bool feedbacks_valid = true;        // every signal an active controller uses is valid
   bool trip_conditions_clear = true;  // no detector is outside its limits, no watchdog tripped
-  bool held = false;                // the reference is frozen (RUNNING only)
+  bool held = false;                  // the reference is frozen (RUNNING only)
 };
 
 struct Decision {

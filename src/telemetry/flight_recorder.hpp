@@ -38,7 +38,7 @@ namespace rig::telemetry {
 
 struct FlightRecorderConfig {
   double seconds = 10.0;
-  double post_trigger_s = 0.2;
+  double post_trigger_s = 0.05;  // must fit in run.post_fault_s (checked at load)
 };
 
 // Non-RT. `r` is the flight_recorder map; calls r.done().

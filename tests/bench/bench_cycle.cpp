@@ -9,6 +9,7 @@
 #include "app/scenario.hpp"
 #include "rt/clock.hpp"
 #include "rt/cycle.hpp"
+#include "safety/event_log.hpp"
 #include "telemetry/columns.hpp"
 #include "telemetry/writer.hpp"
 
@@ -26,19 +27,28 @@ void run_setup(benchmark::State& state, rig::app::RigSetup setup) {
   rig::telemetry::Writer writer(rig::telemetry::Columns(layout), 1 << 16, 1);
   const auto csv = std::filesystem::temp_directory_path() / "rigd_bench_cycle.csv";
   (void)writer.start(csv, {});
-  rig::rt::Cycle cycle(*setup.backend, setup.channels, &writer, setup.plan,
-                       {rig::telemetry::Window{}});
+  // The daemon's full set of reporting: events, gate, heartbeat, flight recorder, sequence.
+  rig::rt::RunSequence sequence({0.0, 0.0, setup.plan.duration_s, setup.plan.post_fault_s, 1.0});
+  rig::safety::EventLog events(4096);
+  rig::safety::OutputGate gate;
+  rig::safety::Heartbeat heartbeat;
+  rig::telemetry::FlightRecorder recorder(setup.recorder, setup.loop.period_s);
+  rig::rt::CycleIo io{&writer, &events, &gate, &heartbeat, &recorder, &sequence};
+  rig::rt::Cycle cycle(*setup.backend, setup.channels, io, setup.plan, {rig::telemetry::Window{}});
   cycle.arm(0.0);
   std::uint64_t k = 0;
+  // Pressurise and start (one cycle each) before timing.
+  for (; k < 3; ++k) (void)cycle.step(static_cast<double>(k) * 1e-3, k, 0, 0.0);
   for (auto _ : state) {
-    const auto phase = cycle.step(static_cast<double>(k) * 1e-3, k, rig::rt::monotonic_ns(), 0.0);
-    benchmark::DoNotOptimize(phase);
+    const bool done = cycle.step(static_cast<double>(k) * 1e-3, k, rig::rt::monotonic_ns(), 0.0);
+    benchmark::DoNotOptimize(done);
     ++k;
   }
   writer.stop();
   std::filesystem::remove(csv);
   state.counters["dropped"] = static_cast<double>(writer.dropped());
   state.counters["faulted"] = cycle.interlock().faulted() ? 1.0 : 0.0;
+  state.counters["running"] = cycle.state() == rig::safety::StationState::running ? 1.0 : 0.0;
 }
 
 void run_cycles(benchmark::State& state, const std::vector<std::string>& overrides) {

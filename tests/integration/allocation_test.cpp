@@ -8,6 +8,7 @@
 #include "app/scenario.hpp"
 #include "rt/clock.hpp"
 #include "rt/cycle.hpp"
+#include "safety/event_log.hpp"
 #include "support/allocation_counter.hpp"
 #include "telemetry/columns.hpp"
 #include "telemetry/writer.hpp"
@@ -26,24 +27,44 @@ long allocations_over_cycles(app::RigSetup setup, int cycles) {
   const auto csv = std::filesystem::temp_directory_path() / "rigd_alloc_test.csv";
   EXPECT_TRUE(writer.start(csv, {}).ok);
 
-  setup.plan.duration_s = 1e6;  // steady state: no fade-out within the counted cycles
-  rt::Cycle cycle(*setup.backend, setup.channels, &writer, setup.plan,
+  setup.plan.duration_s = 1e6;  // steady state: no stop within the counted cycles
+  // Everything the daemon's cycle reports to: events, the output gate, the heartbeat, the
+  // flight recorder and the run sequence.
+  rt::RunSequence sequence({setup.plan.low_s, setup.plan.high_s, setup.plan.duration_s,
+                            setup.plan.post_fault_s, setup.plan.hold_timeout_s});
+  safety::EventLog events(4096);
+  safety::OutputGate gate;
+  safety::Heartbeat heartbeat;
+  telemetry::FlightRecorder recorder(setup.recorder, setup.loop.period_s);
+  rt::CycleIo io{&writer, &events, &gate, &heartbeat, &recorder, &sequence};
+  rt::Cycle cycle(*setup.backend, setup.channels, io, setup.plan,
                   {telemetry::Window{0.0, 1e9, false}});
   cycle.arm(0.0);
-  // Warm-up: first-touch work (lazy statics, first cycle) is allowed before steady state.
-  for (int k = 0; k < 100; ++k) (void)cycle.step(k * 1e-3, k, rt::monotonic_ns(), 0.0);
+  // Warm-up: first-touch work (lazy statics, first cycle) is allowed before steady state; the
+  // sequence pressurises and starts the test meanwhile.
+  const int warm_up = static_cast<int>((setup.plan.low_s + setup.plan.high_s) / 1e-3) + 100;
+  for (int k = 0; k < warm_up; ++k) (void)cycle.step(k * 1e-3, k, rt::monotonic_ns(), 0.0);
+  EXPECT_EQ(cycle.state(), safety::StationState::running);
 
   long allocations = 0;
   {
     const testing::CountAllocations counter;
-    for (int k = 100; k < 100 + cycles; ++k) {
+    for (int k = warm_up; k < warm_up + cycles; ++k) {
+      (void)cycle.step(k * 1e-3, static_cast<std::uint64_t>(k), rt::monotonic_ns(), 0.0);
+    }
+    EXPECT_EQ(cycle.interlock().first_trip().code, safety::FaultCode::none);
+    // The fault path too: the trip, its events, the flight recorder's trigger, FAULT cycles.
+    cycle.trip({safety::FaultCode::operator_abort, 0, 0.0, 0.0, 0.0});
+    for (int k = warm_up + cycles; k < warm_up + cycles + 100; ++k) {
       (void)cycle.step(k * 1e-3, static_cast<std::uint64_t>(k), rt::monotonic_ns(), 0.0);
     }
     allocations = counter.count();
   }
   writer.stop();
   EXPECT_EQ(writer.dropped(), 0u);
-  EXPECT_EQ(cycle.interlock().first_trip().code, safety::FaultCode::none);
+  EXPECT_EQ(events.dropped(), 0u);
+  EXPECT_EQ(cycle.state(), safety::StationState::fault);
+  EXPECT_TRUE(recorder.frozen());
   std::filesystem::remove(csv);
   return allocations;
 }

@@ -13,6 +13,7 @@
 
 #include <cmath>
 #include <fstream>
+#include <map>
 #include <sstream>
 
 #include "app/run.hpp"
@@ -69,8 +70,8 @@ TEST(ClosedLoop, DefaultJobTracksTheSineOnEveryCycleAndEndsSafe) {
   ASSERT_EQ(r.exit_code, 0) << r.error;
   EXPECT_EQ(r.trip.code, safety::FaultCode::none);
   EXPECT_EQ(r.dropped_records, 0u);
-  EXPECT_EQ(r.stats.cycles, 10501u);  // 10 s + 0.5 s fade at 1 kHz, both ends included
   EXPECT_EQ(r.records_written, r.stats.cycles);
+  EXPECT_EQ(r.final_state, safety::StationState::safe);
 
   ASSERT_EQ(r.channels.size(), 1u);
   const auto& m = r.channels[0].metrics;
@@ -94,6 +95,17 @@ TEST(ClosedLoop, DefaultJobTracksTheSineOnEveryCycleAndEndsSafe) {
     }
   }
   EXPECT_NEAR(peak_ref, 3000.0, 1.0);  // the test really asked for 3000 N
+  // The station sequence around the test: 0.1 s low, 0.3 s high, then 10 s RUNNING (both ends
+  // included), the 0.5 s stop ramp (its last cycle is recorded as HYDRAULICS_HIGH), back down.
+  std::map<int, int> in_state;
+  for (const auto& row : csv.rows) ++in_state[static_cast<int>(row[csv.column("state")])];
+  const auto count = [&](safety::StationState st) { return in_state[static_cast<int>(st)]; };
+  EXPECT_EQ(count(safety::StationState::running), 10001);
+  EXPECT_EQ(count(safety::StationState::stopping), 499);
+  EXPECT_EQ(count(safety::StationState::hydraulics_low), 100 + 100);
+  EXPECT_EQ(count(safety::StationState::fault), 0);
+  EXPECT_EQ(static_cast<int>(csv.rows.back()[csv.column("state")]),
+            static_cast<int>(safety::StationState::safe));
   // The fade ends at zero and the last cycle drove the valve to null.
   EXPECT_NEAR(csv.rows.back()[ref], 0.0, 1e-9);
   EXPECT_DOUBLE_EQ(r.final_command.ch[0].valve_V, 0.0);

@@ -32,7 +32,9 @@ TEST(Compare, RunsEveryVariantInOrderAndWritesTheSummary) {
   EXPECT_EQ(c.variants[1].variant, "PI");
   for (const auto& v : c.variants) {
     EXPECT_EQ(v.run.dropped_records, 0u);
-    EXPECT_EQ(v.run.stats.cycles, 3501u);
+    // Same sequence for every variant: the same number of cycles, each one recorded.
+    EXPECT_EQ(v.run.stats.cycles, c.variants[0].run.stats.cycles);
+    EXPECT_EQ(v.run.records_written, v.run.stats.cycles);
     EXPECT_TRUE(std::filesystem::exists(options.out_dir + "/" + v.slug + "/telemetry.csv"));
   }
   // What each term buys, on the same plant and seed.

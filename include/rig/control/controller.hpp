@@ -4,6 +4,7 @@
 // configure-time work (parsing, sizing, allocation) happens in the constructor, which may throw.
 // reset() and step() run on the RT thread: noexcept, allocation-free, lock-free.
 
+#include <cstdint>
 #include <span>
 #include <string_view>
 
@@ -11,6 +12,10 @@
 #include "rig/status.hpp"
 
 namespace rig::control {
+
+[[nodiscard]] constexpr std::uint32_t signal_bit(Signal s) noexcept {
+  return std::uint32_t{1} << static_cast<unsigned>(s);
+}
 
 struct StepInput {
   const ChannelSample& y;     // measured (and estimated) signals of this channel
@@ -43,6 +48,11 @@ class Controller {
   }
   // RT. Copies the current internal signals, in internal_names() order, into `out`.
   virtual void internals(std::span<double> out) const noexcept { (void)out; }
+
+  // The measured signals (bit i = rig::Signal i, see signal_bit) the law reads besides the
+  // channel's controlled variable. The supervisor refuses hydraulics while one is invalid and
+  // interlocks when one goes invalid with the loop closed.
+  [[nodiscard]] virtual std::uint32_t feedbacks() const noexcept { return 0; }
 
   // A condition the controller latched during the run that the operator must hear about even
   // though it is not a fault (e.g. a barrier-Lyapunov constraint reached); empty if none. Read

@@ -35,6 +35,7 @@ class ScriptedBackend final : public hal::Backend {
   void safe() noexcept override {
     ++safe_calls;
     for (auto& ch : written.ch) ch.valve_V = 0.0;
+    written.station.hydraulics = Hydraulics::off;
   }
   std::string_view name() const noexcept override { return "scripted"; }
 };

@@ -304,8 +304,6 @@ TEST(Program, StopWithoutARateTakesBlendS) {
 // Stop is accepted while the test is held. The reference is then on its held constant, and the
 // header promises r stays continuous through any transition.
 TEST(Program, StopWhileHeldRampsFromTheHeldValueWithoutAJump) {
-  GTEST_SKIP() << "BUG: Program::stop() replaces the constant C by stop_target while the "
-                  "weight is already 0 (held): r jumps from the held value to stop_target";
   constexpr double kRate = 500.0, kLevel = 1000.0;
   auto channels = one(std::make_unique<ConstantTrajectory>(kLevel), 0.0, kRate);
   Program p(channels, 0.1);
@@ -327,8 +325,6 @@ TEST(Program, StopWhileHeldRampsFromTheHeldValueWithoutAJump) {
 // The header: "a transition that interrupts another one mid-way keeps r continuous". A hold half
 // way through the start blend: r = w traj + (1 - w) C must not jump when C becomes the held value.
 TEST(Program, AHoldDuringTheStartBlendKeepsTheReferenceContinuous) {
-  GTEST_SKIP() << "BUG: Program::hold() mid-blend replaces C while (1 - w) > 0: r jumps by "
-                  "(1 - w) (C_new - C_old)";
   constexpr double kBlend = 0.2, kLevel = 1000.0, kMeasured = -400.0;
   auto channels = one(std::make_unique<ConstantTrajectory>(kLevel));
   Program p(channels, kBlend);
@@ -348,8 +344,6 @@ TEST(Program, AHoldDuringTheStartBlendKeepsTheReferenceContinuous) {
 
 // A stop half way through a hold blend: C changes from the held value to the stop target.
 TEST(Program, AStopDuringAHoldBlendKeepsTheReferenceContinuous) {
-  GTEST_SKIP() << "BUG: Program::stop() mid-blend replaces C while (1 - w) > 0: r jumps by "
-                  "(1 - w) (stop_target - C_old)";
   constexpr double kRate = 500.0;
   auto channels = one(std::make_unique<SineTrajectory>(0.0, 500.0, 2.0), 0.0, kRate);
   Program p(channels, 0.2);

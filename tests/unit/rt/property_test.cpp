@@ -65,6 +65,7 @@ TEST(CycleProperty, CommandsReachingTheHalAreAlwaysFiniteAndLimited) {
     ch.valve_limit_V = 1.0 + 9.0 * p01(rng);
     ch.controller = control::make(r, {ControlledVariable::force, 1e-3, ch.valve_limit_V});
     ASSERT_NE(ch.controller, nullptr) << config::report(*doc.context);
+    ch.safety.used_signals = ch.controller->feedbacks() | control::signal_bit(Signal::force);
     ch.reference = std::make_unique<RandomTrajectory>(rng());
     std::vector<Channel> channels;
     channels.push_back(std::move(ch));
@@ -89,16 +90,24 @@ TEST(CycleProperty, CommandsReachingTheHalAreAlwaysFiniteAndLimited) {
     RunPlan plan;
     plan.duration_s = 0.5;
     plan.fade_s = 0.0;
-    Cycle cycle(hal, channels, nullptr, plan, {});
+    plan.low_s = 0.0;
+    plan.high_s = 0.0;
+    RunSequence sequence({0.0, 0.0, plan.duration_s, plan.post_fault_s, 1.0});
+    CycleIo io;
+    io.sequence = &sequence;
+    Cycle cycle(hal, channels, io, plan, {});
     cycle.arm(0.0);
-    for (int k = 0; k < 500 && cycle.phase() != Phase::done; ++k) {
+    for (int k = 0; k < 500 && !sequence.done(); ++k) {
       const int writes = hal.writes;
       (void)cycle.step(k * 1e-3, static_cast<std::uint64_t>(k), 0, 0.0);
       if (hal.writes > writes) {
         const double v = hal.written.ch[0].valve_V;
         ASSERT_TRUE(std::isfinite(v)) << yaml << " case " << n << " cycle " << k;
         ASSERT_LE(std::abs(v), channels[0].valve_limit_V) << yaml;
-        ASSERT_FALSE(saw_bad_feedback) << "wrote a command on bad feedback: " << yaml;
+        // A controller command (not the safe null) never goes out on a bad feedback.
+        if (v != 0.0) {
+          ASSERT_FALSE(saw_bad_feedback) << "command on bad feedback: " << yaml;
+        }
       }
     }
   }

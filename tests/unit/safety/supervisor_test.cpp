@@ -408,9 +408,6 @@ TEST(Supervisor, ALatchedIndicateDetectorDoesNotBlockReset) {
 // while pressurised is not evaluated in FAULT, so it cannot re-arm there. Its condition cannot be
 // present in FAULT either (it means nothing there), so it must not block the reset forever.
 TEST(Supervisor, AnInterlockActiveOnlyWhilePressurisedOrRunningDoesNotBlockResetForever) {
-  GTEST_SKIP() << "BUG: Supervisor::conditions() counts a latched running/hydraulics_on "
-                  "detector as a present trip condition, but evaluate() idles it in FAULT so "
-                  "it never re-arms: reset is refused forever";
   for (const auto when : {ActiveWhen::running, ActiveWhen::hydraulics_on}) {
     LimitSpec error = limit(Quantity::tracking_error, -500.0, 500.0, Action::interlock);
     error.when = when;

@@ -167,14 +167,14 @@ auto parse(const std::string& yaml) {
       yaml, "flight_recorder", [](config::Reader& r) { return read_flight_recorder_config(r); });
 }
 
-TEST(FlightRecorderConfig, DefaultsToTenSecondsWith200msAfterTheTrigger) {
+TEST(FlightRecorderConfig, DefaultsToTenSecondsWith50msAfterTheTrigger) {
   const auto p = parse("flight_recorder: {}\n");
   EXPECT_EQ(p.errors, "");
   EXPECT_DOUBLE_EQ(p.cfg.seconds, 10.0);
-  EXPECT_DOUBLE_EQ(p.cfg.post_trigger_s, 0.2);
+  EXPECT_DOUBLE_EQ(p.cfg.post_trigger_s, 0.05);
   const FlightRecorder fr(p.cfg, 1e-3);
   EXPECT_EQ(fr.capacity(), 10000u);
-  EXPECT_EQ(fr.post_trigger_records(), 200u);
+  EXPECT_EQ(fr.post_trigger_records(), 50u);
 }
 
 TEST(FlightRecorderConfig, SizesTheRingFromTheLoopPeriod) {
