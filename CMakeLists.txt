@@ -5,6 +5,7 @@ option(RIG_WERROR "Treat compiler warnings as errors (CI turns this on)" OFF)
 option(RIG_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(RIG_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 option(RIG_HAL_SIM "Build the simulated-rig backend (hal/sim)" ON)
+option(RIG_BUILD_FUZZERS "Build the libFuzzer harnesses (clang; ASan and UBSan everywhere)" OFF)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -29,6 +30,17 @@ if(RIG_WERROR)
   target_compile_options(rig_warnings INTERFACE -Werror)
 endif()
 
+# The fuzz configuration (scripts/fuzz.sh): every rigd library is instrumented for libFuzzer's
+# coverage and checked by ASan and UBSan; only the harnesses in tests/fuzz link libFuzzer's main.
+if(RIG_BUILD_FUZZERS)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "RIG_BUILD_FUZZERS needs clang: configure with CXX=clang++")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined
+                      -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 add_subdirectory(src)
 if(RIG_HAL_SIM)
   add_subdirectory(hal/sim)
@@ -41,6 +53,9 @@ if(RIG_BUILD_TESTS)
 endif()
 if(RIG_BUILD_BENCHMARKS)
   add_subdirectory(tests/bench)
+endif()
+if(RIG_BUILD_FUZZERS)
+  add_subdirectory(tests/fuzz)
 endif()
 
 install(DIRECTORY config/ DESTINATION ${CMAKE_INSTALL_SYSCONFDIR}/rigd/examples

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
-# Installs rigd's build and test dependencies from Debian 12's packages. Works as root and, for
-# other users, through sudo. Skips apt-get entirely when everything is already installed.
+# Installs rigd's build and test dependencies from Debian 12's packages (clang with its libFuzzer
+# and sanitizer runtimes for scripts/fuzz.sh). Works as root and, for other users, through sudo.
+# Skips apt-get entirely when everything is already installed.
 set -euo pipefail
 
 packages=(
@@ -8,6 +9,7 @@ packages=(
   libeigen3-dev libyaml-cpp-dev libspdlog-dev libfmt-dev
   libgtest-dev libgmock-dev googletest libbenchmark-dev
   libsystemd-dev rt-tests
+  clang libclang-rt-14-dev
 )
 
 missing=()

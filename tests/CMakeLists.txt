@@ -41,3 +41,9 @@ if(TARGET rigd)
                                               ${PROJECT_SOURCE_DIR}/config/scenarios/*.yaml)
   add_test(NAME ShippedConfigs.AllValidate COMMAND rigd check-config ${shipped_configs})
 endif()
+
+# The fuzz harnesses replayed over their committed seeds and regressions, without libFuzzer. The
+# fuzzing build itself (RIG_BUILD_FUZZERS, scripts/fuzz.sh) adds tests/fuzz from the top level.
+if(NOT RIG_BUILD_FUZZERS)
+  add_subdirectory(fuzz)
+endif()

@@ -1,0 +1,9 @@
+# Smallest complete rig: one force channel, PID, sine, sim backend with a shipped plant.
+channels:
+  - reference: {type: sine, amplitude: 1000, frequency_Hz: 1}
+    controller: {type: pid, kp: 0.001}
+hal:
+  backend: sim
+  sim:
+    channels:
+      - plant: rigs/paper000.yaml
