@@ -47,6 +47,20 @@ std::vector<std::string> read_sets(config::Reader& r) {
   return sets;
 }
 
+// The rig file `rig:` names must be a readable file: checked here so that the error points at
+// the scenario's `rig:` line (fuzz findings missing-rig-file, folder-read-throws); loading it
+// later would name only the rig file.
+void check_rig_file(config::Reader& root, const std::string& rig, const std::string& path) {
+  std::error_code ec;
+  if (rig.empty()) {
+    root.error("rig", "names no rig file (empty string)");
+  } else if (std::filesystem::is_directory(path, ec)) {
+    root.error("rig", "cannot read '" + rig + "': is a directory");
+  } else if (!std::filesystem::is_regular_file(path, ec)) {
+    root.error("rig", "cannot open rig file " + path);
+  }
+}
+
 }  // namespace
 
 bool is_scenario_file(const std::string& file) {
@@ -72,8 +86,10 @@ Scenario load_scenario(const std::string& file, const std::vector<std::string>& 
   }
   config::Reader& root = *doc.root;
   s.title = root.text("scenario");
+  const auto errors_before = doc.context->errors.size();
   const std::string rig = root.text("rig");
   s.rig_file = (std::filesystem::path(file).parent_path() / rig).lexically_normal().string();
+  if (doc.context->errors.size() == errors_before) check_rig_file(root, rig, s.rig_file);
   std::vector<std::string> common;
   if (const double d = root.number("duration_s", config::Range::positive(), 0.0); d > 0.0) {
     common.push_back("run.duration_s=" + std::to_string(d));

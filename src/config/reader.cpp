@@ -1,4 +1,5 @@
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -77,6 +78,25 @@ bool is_index(const std::string& s) {
   return !s.empty() && std::all_of(s.begin(), s.end(), [](char c) { return c >= '0' && c <= '9'; });
 }
 
+// An index part of an override path; nullopt when it does not fit a size_t (fuzz finding
+// override-index-throws: std::stoul threw std::out_of_range out of the loader).
+std::optional<std::size_t> parse_index(const std::string& s) {
+  std::size_t v = 0;
+  const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
+  if (ec != std::errc() || end != s.data() + s.size()) return std::nullopt;
+  return v;
+}
+
+// A key path and the paths of the maps around it, innermost first: a.b.c, a.b, a.
+std::vector<std::string> self_and_ancestors(const std::string& dotted) {
+  std::vector<std::string> out{dotted};
+  for (auto dot = dotted.rfind('.'); dot != std::string::npos && dot > 0;
+       dot = dotted.rfind('.', dot - 1)) {
+    out.push_back(dotted.substr(0, dot));
+  }
+  return out;
+}
+
 }  // namespace
 
 Reader::Reader(YAML::Node node, std::string file, std::string path,
@@ -98,6 +118,17 @@ std::string Reader::locate(const std::string& path, const YAML::Mark& mark) cons
   for (auto it = ctx_->overrides.rbegin(); it != ctx_->overrides.rend(); ++it) {
     if (dotted == it->path || dotted.starts_with(it->path + ".")) {
       return it->file.empty() ? it->origin : mark_text(it->file, mark);
+    }
+  }
+  // No mark: a map an override created on its way (`--set foo.bar=1` without `foo` in the file),
+  // or a key missing from one. The override below the nearest enclosing map is to blame.
+  if (mark.is_null()) {
+    for (const auto& p : self_and_ancestors(dotted)) {
+      for (auto it = ctx_->overrides.rbegin(); it != ctx_->overrides.rend(); ++it) {
+        if (it->path.starts_with(p + ".")) {
+          return it->file.empty() ? it->origin : mark_text(it->file, mark);
+        }
+      }
     }
   }
   return mark_text(file_, mark);
@@ -343,8 +374,24 @@ Reader Reader::child_or_file(std::string_view key) {
   const std::string name = text(key);
   const auto base = std::filesystem::path(file_).parent_path();
   const std::string target = (base / name).lexically_normal().string();
+  const auto embedded = embedded_files().find(target);
+  const auto unreadable = [&] {
+    Reader r(YAML::Node(YAML::NodeType::Map), target, key_path(key), ctx_);
+    r.silent_ = true;
+    return r;
+  };
+  // Checked before reading: a folder opens as a stream and then throws std::ios_base::failure on
+  // the first read (fuzz finding folder-read-throws).
+  std::error_code ec;
+  if (name.empty()) {
+    fail(key, "names no file (empty string)");
+    return unreadable();
+  }
+  if (embedded == embedded_files().end() && std::filesystem::is_directory(target, ec)) {
+    fail(key, "cannot read '" + name + "': is a directory");
+    return unreadable();
+  }
   try {
-    const auto embedded = embedded_files().find(target);
     YAML::Node loaded =
         embedded != embedded_files().end() ? YAML::Load(embedded->second) : YAML::LoadFile(target);
     if (!loaded.IsMap()) fail(key, "file " + target + " does not hold a YAML map");
@@ -364,10 +411,10 @@ Reader Reader::child_or_file(std::string_view key) {
     fail(key, "cannot open file " + target);
   } catch (const YAML::Exception& e) {
     ctx_->errors.push_back({mark_text(target, e.mark), key_path(key), e.msg});
+  } catch (const std::exception& e) {
+    fail(key, "cannot read file " + target + ": " + e.what());
   }
-  Reader r(YAML::Node(YAML::NodeType::Map), target, key_path(key), ctx_);
-  r.silent_ = true;
-  return r;
+  return unreadable();
 }
 
 void Reader::done() {
@@ -383,6 +430,44 @@ void Reader::done() {
 
 namespace {
 
+// True when `target` hangs below more than one parent in the tree of `root`: a YAML alias (*c)
+// shares the anchored node instead of copying it, so a write into it would change every alias
+// (fuzz finding override-through-alias). YAML::Clone would unshare it but drops every mark, and
+// errors inside the copy would lose their line:column, so put() refuses such a write instead.
+// Each node is walked once: aliases may repeat a node many times or even form a cycle.
+bool is_shared(const YAML::Node& root, const YAML::Node& target) {
+  int parents = 0;
+  std::vector<YAML::Node> visited{root};
+  std::vector<YAML::Node> todo{root};
+  const auto visit = [&](const YAML::Node& child) {
+    if (child.is(target)) ++parents;
+    if (!child.IsMap() && !child.IsSequence()) return;
+    if (std::none_of(visited.begin(), visited.end(),
+                     [&](const YAML::Node& v) { return v.is(child); })) {
+      visited.push_back(child);
+      todo.push_back(child);
+    }
+  };
+  while (!todo.empty() && parents < 2) {
+    const YAML::Node n = todo.back();
+    todo.pop_back();
+    if (n.IsMap()) {
+      for (const auto& entry : n) visit(entry.second);
+    } else {
+      for (const auto& element : n) visit(element);
+    }
+  }
+  return parents > 1;
+}
+
+std::string shared_message(const std::vector<std::string>& parts, std::size_t last) {
+  std::string prefix;
+  for (std::size_t k = 0; k <= last; ++k) prefix += (k == 0 ? "" : ".") + parts[k];
+  return "'" + prefix +
+         "' is shared through a YAML alias: an override would change every alias of it; write "
+         "the map out instead of the alias";
+}
+
 // Puts `value` at `path` in the tree, creating maps on the way as needed. `origin` names the
 // override in errors about the path itself.
 bool put(YAML::Node root, const std::string& path, const YAML::Node& value,
@@ -396,12 +481,12 @@ bool put(YAML::Node root, const std::string& path, const YAML::Node& value,
   for (std::size_t i = 0; i + 1 < parts.size(); ++i) {
     YAML::Node next;
     if (cur.IsSequence() && is_index(parts[i])) {
-      const auto index = std::stoul(parts[i]);
-      if (index >= cur.size()) {
+      const auto index = parse_index(parts[i]);
+      if (!index || *index >= cur.size()) {
         ctx.errors.push_back({origin, path, "list index " + parts[i] + " is out of range"});
         return false;
       }
-      next.reset(cur[index]);
+      next.reset(cur[*index]);
     } else if (cur.IsMap() || cur.IsNull()) {
       if (!cur[parts[i]].IsDefined() || cur[parts[i]].IsNull()) {
         cur[parts[i]] = YAML::Node(YAML::NodeType::Map);
@@ -421,16 +506,30 @@ bool put(YAML::Node root, const std::string& path, const YAML::Node& value,
       ctx.errors.push_back({origin, path, "'" + parts[i] + "' is not a map or a list"});
       return false;
     }
+    if (is_shared(root, next)) {
+      ctx.errors.push_back({origin, path, shared_message(parts, i)});
+      return false;
+    }
     cur.reset(next);
   }
   if (cur.IsSequence() && is_index(parts.back())) {
-    const auto index = std::stoul(parts.back());
-    if (index >= cur.size()) {
+    const auto index = parse_index(parts.back());
+    if (!index || *index >= cur.size()) {
       ctx.errors.push_back({origin, path, "list index " + parts.back() + " is out of range"});
       return false;
     }
-    cur[index] = value;
+    // Assigning to an existing node rebinds that node, so a shared scalar is refused as well.
+    if (is_shared(root, cur[*index])) {
+      ctx.errors.push_back({origin, path, shared_message(parts, parts.size() - 1)});
+      return false;
+    }
+    cur[*index] = value;
   } else if (cur.IsMap()) {
+    const YAML::Node& map = cur;  // const access: looking must not insert the key
+    if (const YAML::Node old = map[parts.back()]; old.IsDefined() && is_shared(root, old)) {
+      ctx.errors.push_back({origin, path, shared_message(parts, parts.size() - 1)});
+      return false;
+    }
     cur[parts.back()] = value;
   } else {
     ctx.errors.push_back({origin, path, "cannot set a key below a scalar"});
@@ -481,9 +580,19 @@ Document finish_load(std::function<YAML::Node()> parse, const std::string& name,
   } catch (const YAML::Exception& e) {
     doc.context->errors.push_back({mark_text(name, e.mark), "", "YAML syntax error: " + e.msg});
     return doc;
+  } catch (const std::exception& e) {
+    // A folder opens, then its first read throws std::ios_base::failure (folder-read-throws).
+    std::error_code ec;
+    const bool folder = std::filesystem::is_directory(name, ec);
+    doc.context->errors.push_back(
+        {name, "",
+         folder ? "cannot read: is a directory" : std::string("cannot read: ") + e.what()});
+    return doc;
   }
   if (!root.IsMap()) {
-    doc.context->errors.push_back({name, "", "the top level must be a map"});
+    // An empty document has no mark of its own: the whole file is meant, from its start.
+    const YAML::Mark mark = root.Mark().is_null() ? YAML::Mark() : root.Mark();
+    doc.context->errors.push_back({mark_text(name, mark), "", "the top level must be a map"});
     return doc;
   }
   // Subtrees first, so that a --set can still adjust a key inside one.

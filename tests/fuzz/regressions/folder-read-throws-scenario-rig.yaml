@@ -1,0 +1,4 @@
+scenario: s
+rig: ..
+variants:
+  - name: a

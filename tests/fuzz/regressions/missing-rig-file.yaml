@@ -1,0 +1,4 @@
+scenario: s
+rig: ../nosuch.yaml
+variants:
+  - name: a

@@ -1,0 +1,4 @@
+channels:
+  - reference: {type: sine, amplitude: 1000, frequency_Hz: 1}
+    controller: {type: pid, kp: 0.001}
+#set hal.sim.seed=1

@@ -1,0 +1,2 @@
+rig: x
+#set foo.bar=1

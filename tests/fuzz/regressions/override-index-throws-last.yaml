@@ -1,0 +1,3 @@
+channels:
+  - name: a
+#set channels.99999999999999999999=b
