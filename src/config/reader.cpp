@@ -6,6 +6,7 @@
 #include <functional>
 #include <map>
 #include <sstream>
+#include <unordered_map>
 
 #include "rig/config.hpp"
 
@@ -434,17 +435,20 @@ namespace {
 // shares the anchored node instead of copying it, so a write into it would change every alias
 // (fuzz finding override-through-alias). YAML::Clone would unshare it but drops every mark, and
 // errors inside the copy would lose their line:column, so put() refuses such a write instead.
-// Each node is walked once: aliases may repeat a node many times or even form a cycle.
+// Each node is walked once: aliases may repeat a node many times or even form a cycle. Nodes
+// have no public identity to hash, so the visited ones are bucketed by their source offset
+// (unique within one parsed text) and compared with is() within a bucket only.
 bool is_shared(const YAML::Node& root, const YAML::Node& target) {
   int parents = 0;
-  std::vector<YAML::Node> visited{root};
+  std::unordered_map<int, std::vector<YAML::Node>> visited{{root.Mark().pos, {root}}};
   std::vector<YAML::Node> todo{root};
   const auto visit = [&](const YAML::Node& child) {
     if (child.is(target)) ++parents;
     if (!child.IsMap() && !child.IsSequence()) return;
-    if (std::none_of(visited.begin(), visited.end(),
+    auto& bucket = visited[child.Mark().pos];
+    if (std::none_of(bucket.begin(), bucket.end(),
                      [&](const YAML::Node& v) { return v.is(child); })) {
-      visited.push_back(child);
+      bucket.push_back(child);
       todo.push_back(child);
     }
   };
