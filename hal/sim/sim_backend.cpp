@@ -108,6 +108,7 @@ StepStatus SimBackend::read(Sample& sample) noexcept {
     if (ok) ok = plant.advance_to(t, ch.step_s);
 
     const auto& st = plant.state();
+    peak_force_N_[i] = std::max(peak_force_N_[i], std::abs(plant.force_N()));
     const std::array<double, kSignalCount> truth{
         plant.force_N(),           st.position_m,      st.pressure_a_Pa,
         st.pressure_b_Pa,          ch.hpu.supply_Pa(), plant.params().return_Pa,

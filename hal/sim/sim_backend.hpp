@@ -78,6 +78,10 @@ class SimBackend final : public hal::Backend {
     return dac_counts_[i].load(std::memory_order_acquire);
   }
   [[nodiscard]] double valve_V(std::size_t i) const noexcept;
+  // The largest |true specimen force| any read() has seen, N (the fault matrix's "peak beyond
+  // the limit" is judged on the truth, not on a measurement the fault may corrupt). Read it
+  // after the RT thread has stopped.
+  [[nodiscard]] double peak_true_force_N(std::size_t i) const noexcept { return peak_force_N_[i]; }
   // The hydraulics output register (what the station commands, before the watchdog relay).
   [[nodiscard]] Hydraulics hydraulics_command() const noexcept {
     return hydraulics_.load(std::memory_order_acquire);
@@ -90,6 +94,7 @@ class SimBackend final : public hal::Backend {
   [[nodiscard]] bool relay_energised() const noexcept { return relay_energised_; }
 
  private:
+  std::array<double, kMaxChannels> peak_force_N_{};
   struct Channel {
     Plant plant;
     std::vector<MeasuredSignal> signals;  // kSignalCount entries, in Signal order

@@ -9,6 +9,7 @@
 #include "app/check_config.hpp"
 #include "app/compare_command.hpp"
 #include "app/exit_codes.hpp"
+#include "app/fault_matrix.hpp"
 #include "app/run_command.hpp"
 
 namespace rig::app {
@@ -27,6 +28,12 @@ usage:
       Runs every controller variant of a scenario (config/scenarios/) on the same rig,
       reference, disturbances and seed in virtual time and prints the papers' table; writes
       DIR/summary.json, DIR/summary.csv and DIR/<variant>/telemetry.csv (PNG plots with --plots).
+  rigd fault-matrix [--out DIR] [--virtual-only]
+      Injects every fault the sim can (sensor open circuit, stuck, spike, noise, drift, NaN,
+      supply loss, valve null shift, stuck spool, specimen failure, HAL errors, e-stop, RT stall,
+      overruns, SIGTERM) into the default job with commissioned limits and prints the matrix
+      (expected action, action taken, cycles to safe, true force beyond the limit, dropped
+      records, reset and re-arm); writes DIR/fault-matrix.json. Exit 3 if a row fails.
   rigd check-config FILE...
       Validates rig files and scenarios and prints every error (file:line:column: key: message).
   rigd --help
@@ -106,6 +113,7 @@ int main_entry(int argc, char** argv) {
     }
     return compare_command(options);
   }
+  if (command == "fault-matrix") return fault_matrix_command(args);
   if (command == "check-config" || command == "--check-config") {
     if (args.empty()) {
       std::cerr << "rigd check-config: name at least one FILE\n";

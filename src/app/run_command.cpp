@@ -28,6 +28,17 @@ extern "C" void on_signal(int) {
 
 }  // namespace
 
+void install_stop_signals() {
+  g_signals.store(0);
+  std::signal(SIGINT, on_signal);
+  std::signal(SIGTERM, on_signal);
+}
+
+void restore_default_signals() {
+  std::signal(SIGINT, SIG_DFL);
+  std::signal(SIGTERM, SIG_DFL);
+}
+
 std::vector<std::string> overrides_of(const RunOptions& options) {
   std::vector<std::string> sets = options.overrides;
   if (options.duration_s) sets.push_back("run.duration_s=" + std::to_string(*options.duration_s));
@@ -46,8 +57,7 @@ int run_command(const RunOptions& options) {
     return kExitConfig;
   }
 
-  std::signal(SIGINT, on_signal);
-  std::signal(SIGTERM, on_signal);
+  install_stop_signals();
   const bool status_line = !options.quiet && isatty(STDERR_FILENO) != 0;
   const ProgressFn progress = [&](double t, double total) {
     if (!status_line) return;
@@ -59,11 +69,9 @@ int run_command(const RunOptions& options) {
     if (status_line) std::fprintf(stderr, "\r%*s\r", 80, "");
     spdlog::warn("{}", w);
   };
-  g_signals.store(0);
   const RunResult result = run_rig(setup, progress, warn);
   if (status_line) std::fprintf(stderr, "\r%*s\r", 80, "");
-  std::signal(SIGINT, SIG_DFL);
-  std::signal(SIGTERM, SIG_DFL);
+  restore_default_signals();
 
   if (!result.error.empty()) std::cerr << "rigd run: " << result.error << "\n";
   if (!result.channels.empty()) std::cout << summary_text(result, setup);

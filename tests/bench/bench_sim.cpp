@@ -22,6 +22,8 @@ void sim_rig(benchmark::State& state, const std::string& rig) {
   auto& sim = static_cast<rig::sim::SimBackend&>(*backend);
   rig::Sample sample;
   rig::CommandSet cmd;
+  cmd.station.hydraulics = rig::Hydraulics::high;  // the sim starts depressurised
+  (void)backend->write(cmd);
   std::uint64_t k = 0;
   for (auto _ : state) {
     ++k;
