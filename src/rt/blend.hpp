@@ -41,8 +41,7 @@ struct Weight {
 [[nodiscard]] inline Derivatives blend(const Derivatives& a, const Derivatives& c,
                                        const Weight& w) noexcept {
   const double v0 = 1.0 - w.w0;  // the constant's weight and its derivatives
-  return {w.w0 * a.value + v0 * c.value,
-          w.w0 * a.d1 + w.w1 * a.value + v0 * c.d1 - w.w1 * c.value,
+  return {w.w0 * a.value + v0 * c.value, w.w0 * a.d1 + w.w1 * a.value + v0 * c.d1 - w.w1 * c.value,
           w.w0 * a.d2 + 2.0 * w.w1 * a.d1 + w.w2 * a.value + v0 * c.d2 - 2.0 * w.w1 * c.d1 -
               w.w2 * c.value,
           w.w0 * a.d3 + 3.0 * w.w1 * a.d2 + 3.0 * w.w2 * a.d1 + w.w3 * a.value + v0 * c.d3 -

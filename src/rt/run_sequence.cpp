@@ -11,8 +11,8 @@ namespace {
 constexpr double kSlack_s = 1e-9;
 }  // namespace
 
-std::optional<Command> RunSequence::next(double t_s, double program_s,
-                                         StationState state, bool held) noexcept {
+std::optional<Command> RunSequence::next(double t_s, double program_s, StationState state,
+                                         bool held) noexcept {
   if (stage_ == Stage::done) return std::nullopt;
   if (state == StationState::fault) {
     if (fault_t_s_ < 0.0) fault_t_s_ = t_s;
@@ -41,7 +41,8 @@ std::optional<Command> RunSequence::next(double t_s, double program_s,
       if (state == StationState::running) {
         held_since_s_ = held ? (held_since_s_ < 0.0 ? t_s : held_since_s_) : -1.0;
         const bool held_too_long = held && t_s - held_since_s_ >= plan_.hold_timeout_s - kSlack_s;
-        if (program_s < plan_.duration_s - kSlack_s && !finishing && !held_too_long) return std::nullopt;
+        if (program_s < plan_.duration_s - kSlack_s && !finishing && !held_too_long)
+          return std::nullopt;
         return Command::stop;
       }
       if (state == StationState::stopping) return std::nullopt;

@@ -19,8 +19,8 @@ void Supervisor::validate(Sample& sample, double dt_s, Stamp at) noexcept {
   for (std::size_t ch = 0; ch < channels_.size(); ++ch) {
     ChannelState& c = channels_[ch];
     ChannelSample& y = sample.ch[ch];
-    const std::array<double, kSignalCount> v{y.force_N,       y.position_m, y.pressure_a_Pa,
-                                             y.pressure_b_Pa, y.supply_Pa,  y.return_Pa,
+    const std::array<double, kSignalCount> v{y.force_N,           y.position_m, y.pressure_a_Pa,
+                                             y.pressure_b_Pa,     y.supply_Pa,  y.return_Pa,
                                              y.far_end_position_m};
     for (std::size_t s = 0; s < kSignalCount; ++s) {
       const Fault hal = y.fault[s];
@@ -32,7 +32,8 @@ void Supervisor::validate(Sample& sample, double dt_s, Stamp at) noexcept {
         continue;
       }
       const auto q = quantity_of(static_cast<Signal>(s));
-      Event e{at.t_s, at.cycle, f == Fault::none ? EventKind::signal_valid : EventKind::signal_invalid,
+      Event e{at.t_s, at.cycle,
+              f == Fault::none ? EventKind::signal_valid : EventKind::signal_invalid,
               static_cast<std::uint8_t>(ch), q};
       e.fault = f;
       e.value = v[s];
@@ -117,8 +118,8 @@ Action Supervisor::check_measured(std::size_t ch, const ChannelSample& y, double
   const auto keep = [&worst](Action a) {
     if (more_severe(a, worst)) worst = a;
   };
-  const std::array<double, kSignalCount> v{y.force_N,       y.position_m, y.pressure_a_Pa,
-                                           y.pressure_b_Pa, y.supply_Pa,  y.return_Pa,
+  const std::array<double, kSignalCount> v{y.force_N,           y.position_m, y.pressure_a_Pa,
+                                           y.pressure_b_Pa,     y.supply_Pa,  y.return_Pa,
                                            y.far_end_position_m};
   for (std::size_t s = 0; s < kSignalCount; ++s) {
     // An invalid value says nothing about the quantity; the validity checks handle it.

@@ -18,7 +18,7 @@
 namespace rig::safety {
 
 struct ValiditySpec {
-  std::uint32_t stuck_cycles = 0;  // 0 = no stuck check
+  std::uint32_t stuck_cycles = 0;                             // 0 = no stuck check
   double max_rate = std::numeric_limits<double>::infinity();  // SI units per second
 };
 
