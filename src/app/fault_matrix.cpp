@@ -32,8 +32,8 @@ using safety::FaultCode;
 
 constexpr double kForceLimit_N = 12000.0;  // config/sim.yaml's force limit
 constexpr double kPeriod_s = 1e-3;
-constexpr double kStart_s = 0.4;           // the run sequence's low_s + high_s
-constexpr double kOnsetTest_s = 1.0;       // faults start 1 s into the test
+constexpr double kStart_s = 0.4;      // the run sequence's low_s + high_s
+constexpr double kOnsetTest_s = 1.0;  // faults start 1 s into the test
 
 // The default job with the detectors and checks a commissioned rig would have: validity on the
 // load cell, a position backstop (a load cell that drifts makes the force loop push the true
@@ -41,11 +41,9 @@ constexpr double kOnsetTest_s = 1.0;       // faults start 1 s into the test
 // limit), a tracking-error interlock, a supply minimum, a valve-saturation stop, a 100 ms
 // heartbeat watchdog and an external safety relay on the watchdog output.
 std::vector<std::string> commissioned(const std::filesystem::path& out, bool real_clock) {
-  return {"run.duration_s=2",
-          "run.post_fault_s=0.2",
+  return {"run.duration_s=2", "run.post_fault_s=0.2",
           "run.clock=" + std::string(real_clock ? "real" : "virtual"),
-          "run.out_dir=" + out.string(),
-          "watchdog={heartbeat_timeout_s: 0.1}",
+          "run.out_dir=" + out.string(), "watchdog={heartbeat_timeout_s: 0.1}",
           // A real load cell shows noise (3 N rms here, ~10 A/D counts), which is what makes a
           // frozen one detectable; and the external safety relay is fitted.
           "hal.sim.channels.0.signals={force: {noise: 3.0}}",
@@ -88,21 +86,21 @@ std::vector<Case> cases(bool real_time_cases) {
        FaultCode::invalid_feedback, 2, false, false, "NE 43: 2 mA < 3.6 mA"},
       {"stuck", at_onset(K::stuck, NAN), true, Action::interlock, FaultCode::invalid_feedback,
        30 + 2, false, false, "validity stuck_cycles 30"},
-      {"spike", at_onset(K::spike, 4000.0), true, Action::interlock, FaultCode::invalid_feedback,
-       2, false, false, "4 kN in one sample > max_rate 2e6 N/s"},
+      {"spike", at_onset(K::spike, 4000.0), true, Action::interlock, FaultCode::invalid_feedback, 2,
+       false, false, "4 kN in one sample > max_rate 2e6 N/s"},
       {"noise_burst", at_onset(K::noise_burst, 1500.0), true, Action::interlock,
        FaultCode::invalid_feedback, 20, false, false, "1.5 kN rms noise: rate check"},
       {"offset_drift", at_onset(K::offset_drift, 20000.0), true, Action::interlock,
        FaultCode::limit, 1500, false, false,
        "undetectable on the load cell alone: the position backstop trips", true},
-      {"nan", at_onset(K::nan, NAN), true, Action::interlock, FaultCode::invalid_feedback, 2,
-       false, false, ""},
-      {"supply_loss", at_onset(K::supply_loss, NAN), true, Action::interlock, FaultCode::limit,
-       100, false, false, "supply minimum 4 MPa"},
-      {"valve_null_shift", at_onset(K::valve_null_shift, 0.05), true, Action::none,
-       FaultCode::none, 0, false, false, "5 % null shift: the PI rejects it"},
-      {"stuck_spool", at_onset(K::stuck_spool, NAN), true, Action::interlock, FaultCode::none,
-       1000, false, false, "caught by tracking error or a limit"},
+      {"nan", at_onset(K::nan, NAN), true, Action::interlock, FaultCode::invalid_feedback, 2, false,
+       false, ""},
+      {"supply_loss", at_onset(K::supply_loss, NAN), true, Action::interlock, FaultCode::limit, 100,
+       false, false, "supply minimum 4 MPa"},
+      {"valve_null_shift", at_onset(K::valve_null_shift, 0.05), true, Action::none, FaultCode::none,
+       0, false, false, "5 % null shift: the PI rejects it"},
+      {"stuck_spool", at_onset(K::stuck_spool, NAN), true, Action::interlock, FaultCode::none, 1000,
+       false, false, "caught by tracking error or a limit"},
       {"specimen_failure", at_onset(K::specimen_failure, 0.02), true, Action::interlock,
        FaultCode::none, 1000, false, false, "stiffness x0.02: the piston runs to a limit", true},
       {"hal_read_error", at_onset(K::hal_read_error, NAN), true, Action::interlock,
@@ -111,15 +109,22 @@ std::vector<Case> cases(bool real_time_cases) {
        FaultCode::hal_write, 1, false, false, ""},
       {"estop_open", at_onset(K::estop_open, NAN), true, Action::power_off, FaultCode::estop_open,
        1, false, false, "watchdog output stops"},
-      {"rt_stall", at_onset(K::slow_read, 0.3, 1e-4), true, Action::interlock,
-       FaultCode::rt_stall, 2, false, false,
+      {"rt_stall", at_onset(K::slow_read, 0.3, 1e-4), true, Action::interlock, FaultCode::rt_stall,
+       2, false, false,
        "one 300 ms read: the monitor drives the outputs safe during it, the cycle after it "
        "latches"},
   };
   if (real_time_cases) {
     c.push_back({"overrun", at_onset(K::slow_read, 0.002, 0.1), true, Action::interlock,
                  FaultCode::overruns, 12, true, false, "2 ms reads: 10 consecutive overruns"});
-    c.push_back({"sigterm", {}, false, Action::stop, FaultCode::none, 0, true, true,
+    c.push_back({"sigterm",
+                 {},
+                 false,
+                 Action::stop,
+                 FaultCode::none,
+                 0,
+                 true,
+                 true,
                  "orderly stop, depressurise, exit 0"});
   }
   return c;
@@ -224,13 +229,14 @@ FaultRow run_case(const Case& c, const FaultMatrixOptions& options) {
   row.action = std::string(safety::name(taken));
   row.cause = std::string(safety::code_name(r.trip.code));
   // No fault to time for a clean run or the operator's stop.
-  row.cycles_to_safe = c.expected == Action::none || (c.sigterm && taken == Action::stop) ? 0 : first;
+  row.cycles_to_safe =
+      c.expected == Action::none || (c.sigterm && taken == Action::stop) ? 0 : first;
   row.peak_over_limit_N = std::max(0.0, sim.peak_true_force_N(0) - kForceLimit_N);
   row.dropped_records = r.dropped_records + r.dropped_events;
   row.records_whole = records_whole(r);
   const bool cause_ok = c.cause == FaultCode::none || r.trip.code == c.cause;
-  const bool clean_end = !c.sigterm || (r.exit_code == kExitOk &&
-                                        r.final_state == safety::StationState::safe);
+  const bool clean_end =
+      !c.sigterm || (r.exit_code == kExitOk && r.final_state == safety::StationState::safe);
   row.rearm = (c.expected == Action::none || c.real_clock || c.fault == "rt_stall")
                   ? "n/a"
                   : reset_and_rearm(c, options.out_dir / (c.fault + "-rearm"));
@@ -254,8 +260,7 @@ std::string fault_matrix_text(const std::vector<FaultRow>& rows) {
   std::string s;
   char line[256];
   std::snprintf(line, sizeof line, "%-17s %-10s %-10s %-17s %8s %12s %8s %8s %5s\n", "fault",
-                "expected", "action", "cause", "cycles", "peak>lim N", "dropped", "rearm",
-                "pass");
+                "expected", "action", "cause", "cycles", "peak>lim N", "dropped", "rearm", "pass");
   s += line;
   for (const auto& r : rows) {
     std::snprintf(line, sizeof line, "%-17s %-10s %-10s %-17s %4lld/%-3lld %12.1f %8llu %8s %5s\n",

@@ -21,15 +21,15 @@
 namespace rig::app {
 
 struct FaultRow {
-  std::string fault;            // injection kind (or "overrun", "sigterm")
-  std::string expected;         // expected action grade
-  std::string action;           // the action taken (the most severe one seen after the onset)
-  std::string cause;            // the latched fault code ("none" if no fault)
+  std::string fault;                 // injection kind (or "overrun", "sigterm")
+  std::string expected;              // expected action grade
+  std::string action;                // the action taken (the most severe one seen after the onset)
+  std::string cause;                 // the latched fault code ("none" if no fault)
   std::int64_t cycles_to_safe = -1;  // -1: the expected action never came
   std::int64_t max_cycles = 0;       // the bound the row is judged against
   double peak_over_limit_N = 0.0;
   std::uint64_t dropped_records = 0;
-  bool records_whole = false;   // a telemetry row per cycle, flight recording present if tripped
+  bool records_whole = false;  // a telemetry row per cycle, flight recording present if tripped
   // After the fault is gone: "yes" (reset, re-arm and a new test ran), "refused" (reset
   // refused because a limit is still exceeded, as it must be), "n/a", or "NO".
   std::string rearm;
@@ -39,7 +39,7 @@ struct FaultRow {
 
 struct FaultMatrixOptions {
   std::filesystem::path out_dir = "runs/fault-matrix";
-  double margin_N = 500.0;  // documented margin of the true force beyond its limit
+  double margin_N = 500.0;      // documented margin of the true force beyond its limit
   bool real_time_cases = true;  // include the overrun and SIGTERM cases (real clock, ~3 s each)
 };
 

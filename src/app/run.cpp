@@ -62,7 +62,7 @@ void request_finish() noexcept {
 
 void emergency_stop() noexcept {
   if (ActiveRun* run = g_active.load()) {
-    run->gate->revoke(*run->backend);
+    run->gate->revoke(*run->backend, safety::FaultCode::operator_abort);
     run->loop->request_abort();
   }
 }

@@ -67,7 +67,7 @@ bool is_scenario_file(const std::string& file) {
   try {
     const YAML::Node root = YAML::LoadFile(file);
     return root.IsMap() && root["variants"].IsDefined();
-  } catch (const YAML::Exception&) {
+  } catch (const std::exception&) {  // YAML errors, and a folder or unreadable file
     return false;
   }
 }

@@ -124,19 +124,29 @@ void Cycle::compute_commands() noexcept {
   apply_action(worst);
 }
 
+void Cycle::null_commands() noexcept {
+  for (std::size_t i = 0; i < channels_.size(); ++i) {
+    // The far-end actuator holds where it is: where it was measured, or where it was last
+    // commanded when the measurement cannot be trusted.
+    const ChannelSample& y = sample_.ch[i];
+    const double x = y.far_end_position_m;
+    const bool measured = y.valid(Signal::far_end_position) && std::isfinite(x);
+    command_.ch[i] = {0.0, 0.0, {measured ? x : far_end_hold_[i], 0.0, 0.0, 0.0}};
+  }
+  command_.station.hydraulics = Hydraulics::off;
+}
+
 void Cycle::write_outputs() noexcept {
   const StationState state = supervisor_.state();
   const bool power_off = supervisor_.interlock().faulted() &&
                          supervisor_.interlock().first_trip().action == Action::power_off;
   const bool revoked = io_.gate != nullptr && io_.gate->revoked();
-  if (!safety::loop_closed(state)) {
-    for (std::size_t i = 0; i < channels_.size(); ++i) {
-      ChannelCommand& u = command_.ch[i];
-      // The far-end actuator holds where it is.
-      u = {0.0, 0.0, {sample_.ch[i].far_end_position_m, 0.0, 0.0, 0.0}};
-    }
-  }
+  if (!safety::loop_closed(state)) null_commands();
   command_.station.hydraulics = safety::hydraulics_of(state);
+  for (std::size_t i = 0; i < channels_.size(); ++i) {
+    if (std::isfinite(command_.ch[i].far_end.value))
+      far_end_hold_[i] = command_.ch[i].far_end.value;
+  }
   if (power_off || revoked) {
     hal_.safe();  // the watchdog output stops toggling: the safety relay drops
     return;
@@ -148,11 +158,12 @@ void Cycle::write_outputs() noexcept {
                       : hal_.write(command_) == StepStatus::ok;
   if (!ok) {
     if (io_.gate != nullptr && io_.gate->revoked()) {
-      supervisor_.trip({FaultCode::rt_stall, 0, stamp_.t_s, 0.0, 0.0}, stamp_);
+      supervisor_.trip({io_.gate->reason(), 0, stamp_.t_s, 0.0, 0.0}, stamp_);
     } else {
       supervisor_.trip({FaultCode::hal_write, 0, stamp_.t_s, 0.0, 0.0}, stamp_);
     }
     hal_.safe();
+    null_commands();  // what the HAL holds now, for telemetry and last_command()
   }
 }
 
@@ -162,8 +173,8 @@ bool Cycle::step(double t_s, std::uint64_t cycle, std::int64_t wake_mono_ns,
   sample_.t_s = t_s;
   sample_.cycle = cycle;
   if (io_.gate != nullptr && io_.gate->revoked()) {
-    // The heartbeat watchdog took the outputs while this thread was away.
-    supervisor_.trip({FaultCode::rt_stall, 0, stamp_.t_s, 0.0, 0.0}, stamp_);
+    // The heartbeat watchdog (or the second signal) took the outputs while this thread was away.
+    supervisor_.trip({io_.gate->reason(), 0, stamp_.t_s, 0.0, 0.0}, stamp_);
   }
   if (hal_.read(sample_) != StepStatus::ok) {
     supervisor_.trip({FaultCode::hal_read, 0, stamp_.t_s, 0.0, 0.0}, stamp_);

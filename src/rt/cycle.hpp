@@ -98,6 +98,7 @@ class Cycle {
   void apply_action(safety::Action a) noexcept;
   void compute_commands() noexcept;
   void write_outputs() noexcept;
+  void null_commands() noexcept;
   void fill_record(std::uint64_t cycle, double latency_us) noexcept;
 
   hal::Backend& hal_;
@@ -115,6 +116,7 @@ class Cycle {
   safety::Stamp stamp_;
   std::optional<safety::Command> pending_;
   double start_t_s_ = 0.0;  // loop time of the test's start (planned until it happens)
+  std::array<double, kMaxChannels> far_end_hold_{};  // last finite far-end command
   bool toggle_ = false;
   bool fault_handled_ = false;  // the latched fault's safe() and recorder trigger are done
 };

@@ -31,6 +31,7 @@
 
 #include "rig/hal/backend.hpp"
 #include "rig/signals.hpp"
+#include "safety/interlock.hpp"
 
 namespace rig::safety {
 
@@ -62,13 +63,20 @@ class OutputGate {
 
   // Any thread, signal handlers included. Takes the outputs away from the RT thread and drives
   // them safe. Idempotent.
-  void revoke(hal::Backend& hal) noexcept {
+  // `why` is the fault the RT side latches when it finds the gate revoked (the heartbeat
+  // monitor's rt_stall, the second signal's operator_abort); it is stored before the flag, so
+  // whoever sees the flag sees the reason.
+  void revoke(hal::Backend& hal, FaultCode why = FaultCode::rt_stall) noexcept {
+    reason_.store(why, std::memory_order_seq_cst);
     revoked_.store(true, std::memory_order_seq_cst);
     hal.safe();
   }
 
   // Any thread, signal handlers included.
   [[nodiscard]] bool revoked() const noexcept { return revoked_.load(std::memory_order_seq_cst); }
+  [[nodiscard]] FaultCode reason() const noexcept {
+    return reason_.load(std::memory_order_seq_cst);
+  }
 
   // Non-RT. Hands the outputs back to the RT thread. Call only once the RT side has
   // acknowledged the fault (the supervisor latched rt_stall and is in FAULT, so its next
@@ -78,6 +86,7 @@ class OutputGate {
 
  private:
   std::atomic<bool> revoked_{false};
+  std::atomic<FaultCode> reason_{FaultCode::rt_stall};
 };
 
 }  // namespace rig::safety

@@ -1,12 +1,12 @@
 // The fault-injection suite: every fault kind of the sim injected into the commissioned default
 // job (src/app/fault_matrix.cpp), each judged on the action, the cycles to it, the true force
 // beyond its limit, the records kept and reset/re-arm; and the JSON the tool writes.
+#include "app/fault_matrix.hpp"
+
 #include <gtest/gtest.h>
 #include <yaml-cpp/yaml.h>
 
 #include <filesystem>
-
-#include "app/fault_matrix.hpp"
 
 namespace rig::app {
 namespace {

@@ -325,44 +325,6 @@ std::string violation(const CycleView& v, const Bounds& b) {
   return out.str();
 }
 
-// Reported, unfixed findings (src/rt/cycle.cpp). Each is tolerated only in its exact shape, so
-// everything else about the cycle stays checked; the counts are printed with the first run that
-// showed each.
-//  write_fault_command: the cycle whose write() fails (hal_write_error) trips after the write, so
-//    last_command() -- and that cycle's telemetry record -- still holds the loop-closed command
-//    (valve volts, hydraulics on) while the state is FAULT. The HAL itself was driven safe();
-//    its registers are still checked to be null/off.
-//  nan_far_end_hold: with the loop open, write_outputs() holds the far end at the *measured*
-//    far-end position without validating it, so a NaN far_end_position sample becomes a NaN
-//    far-end command to the HAL (which rejects the write as hal_write).
-struct KnownFindings {
-  long write_fault_command = 0;
-  long nan_far_end_hold = 0;
-  std::string first_write_fault_command;
-  std::string first_nan_far_end_hold;
-};
-
-// Rewrites the view where a known finding applies, counting it.
-void tolerate_known(CycleView& v, const rt::Cycle& cycle, const Bounds& b, KnownFindings& known,
-                    const std::string& where) {
-  const bool open = !safety::loop_closed(v.state);
-  ChannelCommand& u = v.command.ch[0];
-  if (open && v.state == safety::StationState::fault && !v.faulted_before &&
-      cycle.interlock().first_trip().code == safety::FaultCode::hal_write &&
-      v.dac_counts == b.null_counts && v.hydraulics_register == Hydraulics::off &&
-      std::isfinite(u.valve_V) &&
-      (u.valve_V != 0.0 || v.command.station.hydraulics != Hydraulics::off)) {
-    if (known.write_fault_command++ == 0) known.first_write_fault_command = where;
-    u.valve_V = 0.0;
-    v.command.station.hydraulics = Hydraulics::off;
-  }
-  if (open && std::isnan(u.far_end.value) &&
-      std::isnan(cycle.last_sample().ch[0].far_end_position_m)) {
-    if (known.nan_far_end_hold++ == 0) known.first_nan_far_end_hold = where;
-    u.far_end.value = 0.0;
-  }
-}
-
 struct RunResult {
   std::string error;  // setup failure or the first violated invariant, with its cycle
   long cycles = 0;
@@ -372,7 +334,7 @@ struct RunResult {
 
 // Runs one spec through the real cycle; `valve_limit_override_V` replaces the checker's valve
 // limit (the self-test feeds it a wrong one).
-RunResult run_one(const RunSpec& spec, KnownFindings& known, const std::string& where,
+RunResult run_one(const RunSpec& spec,
                   std::optional<double> valve_limit_override_V = std::nullopt) {
   RunResult result;
   app::RigSetup setup = app::load_rig_text(spec.yaml, RIG_SOURCE_DIR "/config/random.yaml", {});
@@ -422,7 +384,6 @@ RunResult run_one(const RunSpec& spec, KnownFindings& known, const std::string& 
     v.dac_counts = sim.valve_counts(0);
     v.hydraulics_register = sim.hydraulics_command();
     v.reference = cycle.last_reference().ch[0].target.value;
-    tolerate_known(v, cycle, bounds, known, where + " cycle " + std::to_string(k));
     if (const std::string e = violation(v, bounds); !e.empty()) {
       result.error =
           "cycle " + std::to_string(k) + " (" + std::string(safety::name(v.state)) + "): " + e;
@@ -466,7 +427,6 @@ TEST(RandomisedFaults, NoRunEverSendsANonFiniteOrOutOfLimitCommand) {
   const std::uint64_t last = only != nullptr ? first + 1 : runs;
 
   int failures = 0;
-  KnownFindings known;
   long cycles = 0;
   int faulted = 0;
   int ran = 0;
@@ -475,7 +435,7 @@ TEST(RandomisedFaults, NoRunEverSendsANonFiniteOrOutOfLimitCommand) {
     const RunSpec spec = random_run(run_seed(seed, i));
     const std::string where = "RIG_RANDOM_FAULT_SEED=" + std::to_string(seed) +
                               " RIG_RANDOM_FAULT_ONLY=" + std::to_string(i);
-    const RunResult r = run_one(spec, known, where);
+    const RunResult r = run_one(spec);
     cycles += r.cycles;
     faulted += r.faulted ? 1 : 0;
     ran += r.ran ? 1 : 0;
@@ -491,11 +451,7 @@ TEST(RandomisedFaults, NoRunEverSendsANonFiniteOrOutOfLimitCommand) {
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   std::cout << "[randomised faults] " << (last - first) << " runs, " << cycles << " cycles, " << ran
             << " reached RUNNING, " << faulted << " faulted, " << failures << " failed, " << wall_s
-            << " s (seed " << seed << ")\n"
-            << "[randomised faults] known findings: write_fault_command "
-            << known.write_fault_command << " cycles (first " << known.first_write_fault_command
-            << "), nan_far_end_hold " << known.nan_far_end_hold << " cycles (first "
-            << known.first_nan_far_end_hold << ")\n";
+            << " s (seed " << seed << ")\n";
   EXPECT_EQ(failures, 0);
   // The draw must actually exercise both endings, or the faults are not reaching the supervisor.
   if (last - first >= 50) {
@@ -573,9 +529,8 @@ TEST(RandomisedFaults, CheckerCatchesARealRunAgainstAWrongLimit) {
   sine.yaml.replace(lim, sine.yaml.find('\n', lim) - lim, "    limits: {}");
   const auto val = sine.yaml.find("    validity: ");
   sine.yaml.replace(val, sine.yaml.find('\n', val) - val, "    validity: {}");
-  KnownFindings known;
-  ASSERT_EQ(run_one(sine, known, "sine").error, "") << sine.yaml;
-  const RunResult wrong = run_one(sine, known, "sine", 0.5);
+  ASSERT_EQ(run_one(sine).error, "") << sine.yaml;
+  const RunResult wrong = run_one(sine, 0.5);
   EXPECT_NE(wrong.error.find("outside"), std::string::npos) << wrong.error;
 }
 
