@@ -41,8 +41,19 @@ channels:
       ki: 0.03                 # V/(N s)
       kd: 0.0
       kff: 6.0e-5              # V/(N/s) of reference rate
+    # Commissioned limits (README "Safety"): the force interlock; a position backstop (a load
+    # cell that drifts makes the force loop push the true force away: 20 mm of specimen
+    # deflection is 10 kN on this 5e5 N/m specimen, inside the force limit); a tracking-error
+    # interlock; the supply minimum while a test runs; a stop when the valve sits saturated.
     limits:
       force_N: {lower: -12000, upper: 12000}
+      position_m: {lower: -0.02, upper: 0.02}
+      tracking_error: {lower: -1500, upper: 1500, persistence: 20}
+      supply_Pa: {lower: 4.0e6, persistence: 5}
+      valve_V: {lower: -9.8, upper: 9.8, persistence: 200, action: stop}
+    validity:
+      force_N: {max_rate: 2.0e6}   # N/s; the 3 kN 1 Hz sine needs 19 kN/s
+    stop: {target: 0}
 
 hal:
   backend: sim

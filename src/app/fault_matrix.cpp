@@ -16,6 +16,7 @@
 #include "app/rig_setup.hpp"
 #include "app/run.hpp"
 #include "app/run_command.hpp"
+#include "app/telemetry_csv.hpp"
 #include "rt/cycle.hpp"
 #include "safety/event_log.hpp"
 #include "sim/injection.hpp"
@@ -32,28 +33,25 @@ using safety::FaultCode;
 
 constexpr double kForceLimit_N = 12000.0;  // config/sim.yaml's force limit
 constexpr double kPeriod_s = 1e-3;
-constexpr double kStart_s = 0.4;      // the run sequence's low_s + high_s
-constexpr double kOnsetTest_s = 1.0;  // faults start 1 s into the test
+constexpr double kStart_s = 0.4;  // the run sequence's low_s + high_s
+// Faults start 2.25 s into the test: on a crest of the 1 Hz sine (its soft start is at 98 %).
+constexpr double kOnsetTest_s = 2.25;
 
-// The default job with the detectors and checks a commissioned rig would have: validity on the
-// load cell, a position backstop (a load cell that drifts makes the force loop push the true
-// force away; 20 mm of specimen deflection is 10 kN on the 5e5 N/m specimen, inside the force
-// limit), a tracking-error interlock, a supply minimum, a valve-saturation stop, a 100 ms
-// heartbeat watchdog and an external safety relay on the watchdog output.
+// The default job (config/sim.yaml, whose channel carries the commissioned limits: force,
+// position backstop, tracking error, supply minimum, valve saturation), plus what only the sim
+// can choose: a load cell with noise (3 N rms, ~10 A/D counts -- what makes a frozen one
+// detectable, so the stuck check is on), an external safety relay on the watchdog output, and a
+// 250 ms heartbeat watchdog also in virtual time (a shared CI machine may pause a thread for tens
+// of ms; the injected stall is twice the timeout).
 std::vector<std::string> commissioned(const std::filesystem::path& out, bool real_clock) {
-  return {"run.duration_s=2", "run.post_fault_s=0.2",
+  return {"run.duration_s=3.5",
+          "run.post_fault_s=0.2",
           "run.clock=" + std::string(real_clock ? "real" : "virtual"),
-          "run.out_dir=" + out.string(), "watchdog={heartbeat_timeout_s: 0.1}",
-          // A real load cell shows noise (3 N rms here, ~10 A/D counts), which is what makes a
-          // frozen one detectable; and the external safety relay is fitted.
+          "run.out_dir=" + out.string(),
+          "watchdog={heartbeat_timeout_s: 0.25}",
           "hal.sim.channels.0.signals={force: {noise: 3.0}}",
           "hal.sim.watchdog_relay={timeout_s: 0.02}",
-          "channels.0.validity={force_N: {stuck_cycles: 30, max_rate: 2.0e6}}",
-          "channels.0.limits={force_N: {lower: -12000, upper: 12000},"
-          " position_m: {lower: -0.02, upper: 0.02},"
-          " tracking_error: {lower: -1500, upper: 1500, persistence: 20},"
-          " supply_Pa: {lower: 4.0e6, persistence: 5},"
-          " valve_V: {lower: -9.8, upper: 9.8, persistence: 200, action: stop}}"};
+          "channels.0.validity.force_N.stuck_cycles=30"};
 }
 
 struct Case {
@@ -102,16 +100,17 @@ std::vector<Case> cases(bool real_time_cases) {
       {"stuck_spool", at_onset(K::stuck_spool, NAN), true, Action::interlock, FaultCode::none, 1000,
        false, false, "caught by tracking error or a limit"},
       {"specimen_failure", at_onset(K::specimen_failure, 0.02), true, Action::interlock,
-       FaultCode::none, 1000, false, false, "stiffness x0.02: the piston runs to a limit", true},
+       FaultCode::none, 1000, false, false,
+       "stiffness x0.02 at a crest: the 3 kN drop in 1 ms fails the rate check"},
       {"hal_read_error", at_onset(K::hal_read_error, NAN), true, Action::interlock,
        FaultCode::hal_read, 1, false, false, ""},
       {"hal_write_error", at_onset(K::hal_write_error, NAN), true, Action::interlock,
        FaultCode::hal_write, 1, false, false, ""},
       {"estop_open", at_onset(K::estop_open, NAN), true, Action::power_off, FaultCode::estop_open,
        1, false, false, "watchdog output stops"},
-      {"rt_stall", at_onset(K::slow_read, 0.3, 1e-4), true, Action::interlock, FaultCode::rt_stall,
+      {"rt_stall", at_onset(K::slow_read, 0.5, 1e-4), true, Action::interlock, FaultCode::rt_stall,
        2, false, false,
-       "one 300 ms read: the monitor drives the outputs safe during it, the cycle after it "
+       "one 500 ms read: the monitor drives the outputs safe during it, the cycle after it "
        "latches"},
   };
   if (real_time_cases) {
@@ -130,8 +129,15 @@ std::vector<Case> cases(bool real_time_cases) {
   return c;
 }
 
-std::int64_t onset_cycle(const Case& c) {
-  return static_cast<std::int64_t>(std::ceil(c.injection.at_s / kPeriod_s - 1e-9));
+// The first cycle at or after the fault's onset, from the run's own telemetry (on the real
+// clock late wakes and skipped ticks make the cycle count drift from time / period).
+std::int64_t onset_cycle(const RunResult& r) {
+  const auto cols = read_telemetry_columns(r.telemetry_csv, {"t_s", "cycle"});
+  if (!cols) return -1;
+  for (std::size_t i = 0; i < (*cols)[0].size(); ++i) {
+    if ((*cols)[0][i] >= kOnsetTest_s - 1e-9) return static_cast<std::int64_t>((*cols)[1][i]);
+  }
+  return -1;
 }
 
 // A fault with a finite duration on a fresh rig, driven cycle by cycle: trip, wait until the
@@ -201,7 +207,7 @@ FaultRow run_case(const Case& c, const FaultMatrixOptions& options) {
   if (c.sigterm) {
     install_stop_signals();
     killer = std::thread([] {
-      std::this_thread::sleep_for(std::chrono::milliseconds(1400));
+      std::this_thread::sleep_for(std::chrono::milliseconds(2650));  // 2.25 s into the test
       ::kill(::getpid(), SIGTERM);
     });
   }
@@ -209,7 +215,7 @@ FaultRow run_case(const Case& c, const FaultMatrixOptions& options) {
   if (killer.joinable()) killer.join();
   if (c.sigterm) restore_default_signals();
 
-  const std::int64_t onset = c.sigterm ? 0 : onset_cycle(c);
+  const std::int64_t onset = c.sigterm ? 0 : onset_cycle(r);
   Action taken = Action::none;
   std::int64_t first = -1;
   for (const auto& e : r.events) {
@@ -228,6 +234,9 @@ FaultRow run_case(const Case& c, const FaultMatrixOptions& options) {
   }
   row.action = std::string(safety::name(taken));
   row.cause = std::string(safety::code_name(r.trip.code));
+  if (r.trip.code == FaultCode::limit)
+    row.cause += ":" + std::string(safety::name(r.trip.quantity));
+  row.peak_true_force_N = sim.peak_true_force_N(0);
   // No fault to time for a clean run or the operator's stop.
   row.cycles_to_safe =
       c.expected == Action::none || (c.sigterm && taken == Action::stop) ? 0 : first;
@@ -263,11 +272,13 @@ std::string fault_matrix_text(const std::vector<FaultRow>& rows) {
                 "expected", "action", "cause", "cycles", "peak>lim N", "dropped", "rearm", "pass");
   s += line;
   for (const auto& r : rows) {
-    std::snprintf(line, sizeof line, "%-17s %-10s %-10s %-17s %4lld/%-3lld %12.1f %8llu %8s %5s\n",
+    std::snprintf(line, sizeof line,
+                  "%-17s %-10s %-10s %-23s %4lld/%-4lld %9.0f %10.1f %7llu %8s %5s\n",
                   r.fault.c_str(), r.expected.c_str(), r.action.c_str(), r.cause.c_str(),
                   static_cast<long long>(r.cycles_to_safe), static_cast<long long>(r.max_cycles),
-                  r.peak_over_limit_N, static_cast<unsigned long long>(r.dropped_records),
-                  r.rearm.c_str(), r.passed ? "yes" : "NO");
+                  r.peak_true_force_N, r.peak_over_limit_N,
+                  static_cast<unsigned long long>(r.dropped_records), r.rearm.c_str(),
+                  r.passed ? "yes" : "NO");
     s += line;
   }
   return s;
@@ -285,6 +296,7 @@ bool write_fault_matrix_json(const std::vector<FaultRow>& rows, const std::files
         .field("cycles_to_safe", r.cycles_to_safe)
         .field("max_cycles", r.max_cycles)
         .field("peak_over_limit", r.peak_over_limit_N)
+        .field("peak_true_force_N", r.peak_true_force_N)
         .field("dropped_records", r.dropped_records)
         .field("records_whole", r.records_whole)
         .field("reset_rearm", r.rearm)

@@ -27,6 +27,7 @@ struct FaultRow {
   std::string cause;                 // the latched fault code ("none" if no fault)
   std::int64_t cycles_to_safe = -1;  // -1: the expected action never came
   std::int64_t max_cycles = 0;       // the bound the row is judged against
+  double peak_true_force_N = 0.0;    // largest |true specimen force| of the run
   double peak_over_limit_N = 0.0;
   std::uint64_t dropped_records = 0;
   bool records_whole = false;  // a telemetry row per cycle, flight recording present if tripped

@@ -24,8 +24,8 @@ struct Record {
   std::uint64_t cycle = 0;
   double latency_us = 0.0;  // wake-up latency of this cycle
   double compute_us = 0.0;  // time from wake-up to the end of hal.write
-  std::uint8_t state = 0;   // loop/supervisor state (rt::LoopState)
-  std::uint8_t fault = 0;   // latched fault code (rt::FaultCode), 0 = none
+  std::uint8_t state = 0;   // station state (safety::StationState)
+  std::uint8_t fault = 0;   // latched fault code (safety::FaultCode), 0 = none
   std::array<ChannelRecord, kMaxChannels> ch{};
 };
 static_assert(std::is_trivially_copyable_v<Record>);

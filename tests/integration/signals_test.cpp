@@ -17,7 +17,9 @@ namespace {
 app::RigSetup real_time_job(const char* name) {
   const auto out = std::filesystem::temp_directory_path() / name;
   return app::load_rig(RIG_SOURCE_DIR "/config/sim.yaml",
-                       {"run.duration_s=3", "run.clock=real", "run.out_dir=" + out.string()});
+                       {"run.duration_s=3", "run.clock=real", "run.out_dir=" + out.string(),
+                        // a shared test machine may pause the thread: no spurious stall trip
+                        "watchdog={heartbeat_timeout_s: 1.0}"});
 }
 
 TEST(Signals, FirstStopsTheTestOrderlyAndEndsInSafeWithExitZero) {
