@@ -2,6 +2,7 @@
 
 #include <cstdio>
 
+#include "app/summary.hpp"
 #include "telemetry/columns.hpp"
 
 namespace rig::app {
@@ -21,20 +22,20 @@ telemetry::RunReport make_report(const RunResult& r, const RigSetup& setup) {
     report.channels.push_back({c.name, c.controller, telemetry::unit_of(c.controlled), c.metrics});
   }
   if (r.trip.code != safety::FaultCode::none) {
-    const auto& t = r.trip;
-    char detail[160];
-    std::snprintf(detail, sizeof detail, " (channel %s, value %.6g, limit %.6g)",
-                  t.channel < r.channels.size() ? r.channels[t.channel].name.c_str() : "?", t.value,
-                  t.limit);
-    report.faults.push_back({t.t_s, std::string(safety::code_name(t.code)),
-                             std::string(safety::describe(t.code)) + detail});
+    report.faults.push_back(
+        {r.trip.t_s, std::string(safety::code_name(r.trip.code)), describe_trip(r)});
   }
   report.info = {{"config", setup.source},
                  {"backend", std::string(setup.backend->name())},
                  {"clock", setup.clock == ClockKind::virtual_time ? "virtual" : "real"},
                  {"period_s", std::to_string(setup.loop.period_s)},
                  {"skipped_ticks", std::to_string(r.stats.skipped_ticks)},
-                 {"records_written", std::to_string(r.records_written)}};
+                 {"records_written", std::to_string(r.records_written)},
+                 {"final_state", std::string(safety::name(r.final_state))},
+                 {"events", r.events_jsonl.string()},
+                 {"dropped_events", std::to_string(r.dropped_events)}};
+  if (!r.flight_recording.empty())
+    report.info.emplace_back("flight_recording", r.flight_recording.string());
   for (const auto& c : r.channels) {
     if (!c.warning.empty()) report.info.emplace_back("warning." + c.name, c.warning);
   }

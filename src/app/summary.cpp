@@ -53,17 +53,36 @@ std::string summary_text(const RunResult& r, const RigSetup& setup) {
     if (!c.warning.empty())
       s += "WARNING channel " + c.name + " (" + c.controller + "): " + c.warning + "\n";
   }
-  if (r.trip.code == safety::FaultCode::none) {
-    s += "faults: none; outputs safe\n";
-  } else {
-    const auto& t = r.trip;
-    s += format("FAULT at t = %.4f s: %s (channel %s, value %.6g, limit %.6g); outputs safe\n",
-                t.t_s, std::string(safety::describe(t.code)).c_str(),
-                t.channel < r.channels.size() ? r.channels[t.channel].name.c_str() : "?", t.value,
-                t.limit);
+  std::size_t indications = 0;
+  for (const auto& e : r.events) {
+    if (e.kind == safety::EventKind::limit_tripped && !safety::faults(e.action)) ++indications;
   }
-  s += "telemetry: " + r.telemetry_csv.string() + "\nmetrics:   " + r.metrics_json.string() + "\n";
+  if (r.trip.code == safety::FaultCode::none) {
+    s +=
+        format("faults: none; %zu limit event(s) below interlock grade; station %s; outputs safe\n",
+               indications, std::string(safety::name(r.final_state)).c_str());
+  } else {
+    s += format("FAULT at t = %.4f s: %s; outputs safe\n", r.trip.t_s, describe_trip(r).c_str());
+  }
+  s += "telemetry: " + r.telemetry_csv.string() + "\nmetrics:   " + r.metrics_json.string() +
+       "\nevents:    " + r.events_jsonl.string() + "\n";
+  if (!r.flight_recording.empty()) s += "flight recording: " + r.flight_recording.string() + "\n";
   return s;
+}
+
+std::string describe_trip(const RunResult& r) {
+  const auto& t = r.trip;
+  std::string what(safety::describe(t.code));
+  if (t.code == safety::FaultCode::limit || t.code == safety::FaultCode::invalid_feedback) {
+    what += std::string(": ") + std::string(safety::name(t.quantity));
+  }
+  const char* channel = t.channel < r.channels.size() ? r.channels[t.channel].name.c_str() : "?";
+  const bool has_limit = t.code == safety::FaultCode::limit ||
+                         t.code == safety::FaultCode::overruns ||
+                         t.code == safety::FaultCode::overrun_budget;
+  if (!has_limit) return format("%s (channel %s, value %.6g)", what.c_str(), channel, t.value);
+  return format("%s (channel %s, value %.6g, limit %.6g)", what.c_str(), channel, t.value,
+                t.limit);
 }
 
 }  // namespace rig::app
