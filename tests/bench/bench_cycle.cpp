@@ -28,7 +28,8 @@ void run_setup(benchmark::State& state, rig::app::RigSetup setup) {
   const auto csv = std::filesystem::temp_directory_path() / "rigd_bench_cycle.csv";
   (void)writer.start(csv, {});
   // The daemon's full set of reporting: events, gate, heartbeat, flight recorder, sequence.
-  rig::rt::RunSequence sequence({0.0, 0.0, setup.plan.duration_s, setup.plan.post_fault_s, 1.0});
+  rig::rt::RunSequence sequence(
+      {setup.plan.low_s, setup.plan.high_s, setup.plan.duration_s, setup.plan.post_fault_s, 1.0});
   rig::safety::EventLog events(4096);
   rig::safety::OutputGate gate;
   rig::safety::Heartbeat heartbeat;
@@ -37,8 +38,9 @@ void run_setup(benchmark::State& state, rig::app::RigSetup setup) {
   rig::rt::Cycle cycle(*setup.backend, setup.channels, io, setup.plan, {rig::telemetry::Window{}});
   cycle.arm(0.0);
   std::uint64_t k = 0;
-  // Pressurise and start (one cycle each) before timing.
-  for (; k < 3; ++k) (void)cycle.step(static_cast<double>(k) * 1e-3, k, 0, 0.0);
+  // Pressurise (the HPU needs its dwell to reach supply pressure) and start before timing.
+  const auto start = static_cast<std::uint64_t>((setup.plan.low_s + setup.plan.high_s) / 1e-3) + 1;
+  for (; k <= start; ++k) (void)cycle.step(static_cast<double>(k) * 1e-3, k, 0, 0.0);
   for (auto _ : state) {
     const bool done = cycle.step(static_cast<double>(k) * 1e-3, k, rig::rt::monotonic_ns(), 0.0);
     benchmark::DoNotOptimize(done);
@@ -83,7 +85,8 @@ void BM_FullCycle_OpenLoop(benchmark::State& state) {
   run_cycles(state,
              {"channels.0.controller={type: open_loop, waveform: {type: sine, "
               "amplitude: 0.5, frequency_Hz: 1}}",
-              "channels.0.limits.force_N.lower=-1e9", "channels.0.limits.force_N.upper=1e9"});
+              // open loop drifts: only a far force limit, so the cycle is timed running
+              "channels.0.limits={force_N: {lower: -1e9, upper: 1e9}}"});
 }
 
 }  // namespace
