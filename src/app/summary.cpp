@@ -81,8 +81,7 @@ std::string describe_trip(const RunResult& r) {
                          t.code == safety::FaultCode::overruns ||
                          t.code == safety::FaultCode::overrun_budget;
   if (!has_limit) return format("%s (channel %s, value %.6g)", what.c_str(), channel, t.value);
-  return format("%s (channel %s, value %.6g, limit %.6g)", what.c_str(), channel, t.value,
-                t.limit);
+  return format("%s (channel %s, value %.6g, limit %.6g)", what.c_str(), channel, t.value, t.limit);
 }
 
 }  // namespace rig::app
