@@ -82,11 +82,10 @@ void BM_FullCycle_Lsfi_Paper004Rig(benchmark::State& state) {
   run_scenario_variant(state, "paper004-step", 2);
 }
 void BM_FullCycle_OpenLoop(benchmark::State& state) {
-  run_cycles(state,
-             {"channels.0.controller={type: open_loop, waveform: {type: sine, "
-              "amplitude: 0.5, frequency_Hz: 1}}",
-              // open loop drifts: only a far force limit, so the cycle is timed running
-              "channels.0.limits={force_N: {lower: -1e9, upper: 1e9}}"});
+  run_cycles(state, {"channels.0.controller={type: open_loop, waveform: {type: sine, "
+                     "amplitude: 0.5, frequency_Hz: 1}}",
+                     // open loop drifts: only a far force limit, so the cycle is timed running
+                     "channels.0.limits={force_N: {lower: -1e9, upper: 1e9}}"});
 }
 
 }  // namespace
