@@ -38,6 +38,7 @@ enum class Fault : std::uint8_t {
   missing,      // not wired on this rig
   stuck,        // the same value for the configured number of cycles (frozen converter/transmitter)
   implausible_rate,  // changed faster than the signal physically can (spike, loose contact)
+  disagrees,         // contradicts a redundant measurement (load cell vs chamber pressures)
 };
 
 // Hydraulic power the station commands (HPU / hydraulic service manifold solenoids): off, low

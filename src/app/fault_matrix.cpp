@@ -38,20 +38,25 @@ constexpr double kStart_s = 0.4;  // the run sequence's low_s + high_s
 constexpr double kOnsetTest_s = 2.25;
 
 // The default job (config/sim.yaml, whose channel carries the commissioned limits: force,
-// position backstop, tracking error, supply minimum, valve saturation), plus what only the sim
-// can choose: a load cell with noise (3 N rms, ~10 A/D counts -- what makes a frozen one
+// position backstop, tracking error, supply minimum, valve saturation), plus the load cell's
+// cross-check against the chamber pressures (not in sim.yaml: the paper 000 scenarios add
+// external forces d1 up to 2 kN on the piston, which it would have to tolerate), and what only
+// the sim can choose: a load cell with noise (3 N rms, ~10 A/D counts -- what makes a frozen one
 // detectable, so the stuck check is on), an external safety relay on the watchdog output, and a
 // 250 ms heartbeat watchdog also in virtual time (a shared CI machine may pause a thread for tens
 // of ms; the injected stall is twice the timeout).
 std::vector<std::string> commissioned(const std::filesystem::path& out, bool real_clock) {
-  return {"run.duration_s=3.5",
-          "run.post_fault_s=0.2",
+  return {"run.duration_s=3.5", "run.post_fault_s=0.2",
           "run.clock=" + std::string(real_clock ? "real" : "virtual"),
-          "run.out_dir=" + out.string(),
-          "watchdog={heartbeat_timeout_s: 0.25}",
+          "run.out_dir=" + out.string(), "watchdog={heartbeat_timeout_s: 0.25}",
           "hal.sim.channels.0.signals={force: {noise: 3.0}}",
-          "hal.sim.watchdog_relay={timeout_s: 0.02}",
-          "channels.0.validity.force_N.stuck_cycles=30"};
+          "hal.sim.watchdog_relay={timeout_s: 0.02}", "channels.0.validity.force_N.stuck_cycles=30",
+          // The load cell against the chamber pressures: inertia (500 kg x 0.24 m/s^2) plus
+          // friction (viscous 7500 Ns/m x 38 mm/s, static 150 N) stay below 600 N in the test;
+          // a sudden valve null shift accelerates the piston by more, so the tolerance is
+          // 2 kN for 20 ms.
+          "channels.0.validity.force_vs_pressure={area_a_m2: 1.88e-3, area_b_m2: 1.88e-3,"
+          " tolerance_N: 2000, persistence: 20}"};
 }
 
 struct Case {
@@ -89,8 +94,8 @@ std::vector<Case> cases(bool real_time_cases) {
       {"noise_burst", at_onset(K::noise_burst, 1500.0), true, Action::interlock,
        FaultCode::invalid_feedback, 20, false, false, "1.5 kN rms noise: rate check"},
       {"offset_drift", at_onset(K::offset_drift, 20000.0), true, Action::interlock,
-       FaultCode::limit, 1500, false, false,
-       "undetectable on the load cell alone: the position backstop trips", true},
+       FaultCode::invalid_feedback, 150, false, false,
+       "20 kN/s: the load cell disagrees with the chamber pressures"},
       {"nan", at_onset(K::nan, NAN), true, Action::interlock, FaultCode::invalid_feedback, 2, false,
        false, ""},
       {"supply_loss", at_onset(K::supply_loss, NAN), true, Action::interlock, FaultCode::limit, 100,

@@ -41,7 +41,7 @@ rt::Channel read_channel(config::Reader& r, std::size_t index, const rt::LoopCon
     c.controller = control::make(ctl, context);
   }
   if (auto lim = r.optional_child("limits")) c.safety.limits = safety::read_limit_map(*lim);
-  if (auto v = r.optional_child("validity")) c.safety.validity = safety::read_validity_map(*v);
+  if (auto v = r.optional_child("validity")) safety::read_validity_map(*v, c.safety);
   c.safety.used_signals = control::signal_bit(controlled_signal(c.controlled)) |
                           (c.controller ? c.controller->feedbacks() : 0u);
   if (auto stop = r.optional_child("stop")) {

@@ -11,15 +11,23 @@ std::vector<LimitSpec> read_limit_map(config::Reader& limits) {
   return out;
 }
 
-std::array<ValiditySpec, kSignalCount> read_validity_map(config::Reader& validity) {
-  std::array<ValiditySpec, kSignalCount> out{};
+void read_validity_map(config::Reader& validity, ChannelSafety& out) {
+  using config::Range;
   for (std::size_t s = 0; s < kSignalCount; ++s) {
     if (auto r = validity.optional_child(limit_key(static_cast<Quantity>(s)))) {
-      out[s] = read_validity(*r);
+      out.validity[s] = read_validity(*r);
     }
   }
+  if (auto r = validity.optional_child("force_vs_pressure")) {
+    ForceCrossCheck& c = out.force_cross_check;
+    c.enabled = true;
+    c.area_a_m2 = r->number("area_a_m2", Range::positive());
+    c.area_b_m2 = r->number("area_b_m2", Range::non_negative());
+    c.tolerance_N = r->number("tolerance_N", Range::positive());
+    c.persistence = static_cast<std::uint32_t>(r->integer("persistence", 1, 1000000, 1));
+    r->done();
+  }
   validity.done();
-  return out;
 }
 
 }  // namespace rig::safety

@@ -10,6 +10,8 @@
 //                      {lower: -2000, upper: 2000, action: interlock, persistence: 5}]
 //   validity:                    # per measured signal (limit_key names)
 //     force_N: {stuck_cycles: 200, max_rate: 5.0e6}
+//     force_vs_pressure: {area_a_m2: 1.88e-3, area_b_m2: 1.88e-3, tolerance_N: 1500,
+//                         persistence: 20}
 
 #include <array>
 #include <cstdint>
@@ -21,9 +23,25 @@
 
 namespace rig::safety {
 
+// Analytical redundancy for the load cell: the hydraulic force A_a p_a - A_b p_b and the
+// load-cell force differ only by the piston's inertia, friction and any external force on the
+// piston (paper 000 eq. (5): m dv/dt = A p_L - F_L - friction + d1). A load cell that drifts,
+// or a mis-scaled one, makes the two disagree by more than those can explain: the load cell is
+// then marked Fault::disagrees (an interlock while its force loop is closed). The tolerance must
+// cover m |a|max + the friction + the external forces of the test; the check needs both chamber
+// pressures valid.
+struct ForceCrossCheck {
+  bool enabled = false;
+  double area_a_m2 = 0.0;
+  double area_b_m2 = 0.0;
+  double tolerance_N = 0.0;
+  std::uint32_t persistence = 1;
+};
+
 struct ChannelSafety {
   std::vector<LimitSpec> limits;
   std::array<ValiditySpec, kSignalCount> validity{};
+  ForceCrossCheck force_cross_check;
   std::uint32_t used_signals = 0;  // bit i set: Signal i is a feedback of the active controller
 
   [[nodiscard]] bool uses(Signal s) const noexcept {
@@ -33,7 +51,7 @@ struct ChannelSafety {
 
 // Reads a channel's `limits:` map (calls done()).
 std::vector<LimitSpec> read_limit_map(config::Reader& limits);
-// Reads a channel's `validity:` map (calls done()).
-std::array<ValiditySpec, kSignalCount> read_validity_map(config::Reader& validity);
+// Reads a channel's `validity:` map into `out` (calls done()).
+void read_validity_map(config::Reader& validity, ChannelSafety& out);
 
 }  // namespace rig::safety

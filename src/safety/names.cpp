@@ -163,6 +163,8 @@ std::string_view name(Fault f) noexcept {
       return "stuck";
     case Fault::implausible_rate:
       return "implausible_rate";
+    case Fault::disagrees:
+      return "disagrees";
   }
   return "unknown";
 }

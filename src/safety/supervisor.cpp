@@ -25,7 +25,8 @@ void Supervisor::validate(Sample& sample, double dt_s, Stamp at) noexcept {
     for (std::size_t s = 0; s < kSignalCount; ++s) {
       const Fault hal = y.fault[s];
       // A signal the rig does not wire is not a fault; it stays marked missing.
-      const Fault f = hal == Fault::missing ? hal : c.validators[s].update(v[s], hal, dt_s);
+      Fault f = hal == Fault::missing ? hal : c.validators[s].update(v[s], hal, dt_s);
+      if (s == static_cast<std::size_t>(Signal::force) && f == Fault::none) f = cross_check(c, y);
       y.fault[s] = f;
       if (f == c.fault[s] || f == Fault::missing) {
         c.fault[s] = f;
@@ -54,6 +55,17 @@ void Supervisor::validate(Sample& sample, double dt_s, Stamp at) noexcept {
   if (!estop_closed_) {
     trip({FaultCode::estop_open, 0, at.t_s, 0.0, 0.0, Quantity::force, Action::power_off}, at);
   }
+}
+
+Fault Supervisor::cross_check(ChannelState& c, const ChannelSample& y) noexcept {
+  const ForceCrossCheck& x = c.config.force_cross_check;
+  if (!x.enabled || !y.valid(Signal::pressure_a) || !y.valid(Signal::pressure_b)) {
+    c.disagreeing = 0;
+    return Fault::none;
+  }
+  const double hydraulic_N = x.area_a_m2 * y.pressure_a_Pa - x.area_b_m2 * y.pressure_b_Pa;
+  c.disagreeing = std::abs(y.force_N - hydraulic_N) > x.tolerance_N ? c.disagreeing + 1 : 0;
+  return c.disagreeing >= x.persistence ? Fault::disagrees : Fault::none;
 }
 
 bool Supervisor::active(ActiveWhen when) const noexcept {

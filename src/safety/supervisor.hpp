@@ -65,7 +65,10 @@ class Supervisor {
     std::vector<LimitDetector> detectors;
     std::array<SignalValidator, kSignalCount> validators{};
     std::array<Fault, kSignalCount> fault{};  // last cycle's verdict per signal
+    std::uint32_t disagreeing = 0;            // consecutive cycles beyond the cross-check
   };
+  // The load cell against the chamber pressures (ChannelSafety::force_cross_check).
+  [[nodiscard]] Fault cross_check(ChannelState& c, const ChannelSample& y) noexcept;
   Action evaluate(std::size_t ch, Quantity q, double value, Stamp at) noexcept;
   [[nodiscard]] bool active(ActiveWhen when) const noexcept;
   void set_state(StationState next, Stamp at) noexcept;

@@ -12,6 +12,7 @@
 
 #include "rig/config.hpp"
 #include "safety/channel_safety.hpp"
+#include "safety/supervisor.hpp"
 
 namespace rig::safety {
 namespace {
@@ -140,6 +141,7 @@ TEST(SignalValidator, ResetForgetsTheLastAcceptedValue) {
 
 struct Read {
   std::array<ValiditySpec, kSignalCount> specs{};
+  ForceCrossCheck cross_check;
   std::vector<config::Error> errors;
 };
 
@@ -148,7 +150,10 @@ Read read_yaml(const std::string& text) {
   Read out;
   if (doc.root) {
     auto r = doc.root->child("validity");
-    out.specs = read_validity_map(r);
+    ChannelSafety c;
+    read_validity_map(r, c);
+    out.specs = c.validity;
+    out.cross_check = c.force_cross_check;
     doc.root->done();
   }
   out.errors = doc.context->errors;
@@ -208,6 +213,60 @@ TEST(ValidityYaml, UnknownKeysAndDerivedQuantitiesAreErrors) {
   EXPECT_THAT(r.errors[0].message, HasSubstr("unknown key"));
   EXPECT_EQ(r.errors[1].key, "validity.velocity_mps");
   EXPECT_EQ(r.errors[1].where, "rig.yaml:3:3");
+}
+
+}  // namespace
+}  // namespace rig::safety
+
+namespace rig::safety {
+namespace {
+
+TEST(ValidityYaml, ReadsTheForceCrossCheck) {
+  auto doc = config::load_text(
+      "validity:\n  force_vs_pressure: {area_a_m2: 2.0e-3, area_b_m2: 1.0e-3, tolerance_N: 500,"
+      " persistence: 3}\n",
+      "rig.yaml", {});
+  ChannelSafety c;
+  auto r = doc.root->child("validity");
+  read_validity_map(r, c);
+  ASSERT_TRUE(doc.context->errors.empty()) << doc.context->errors[0].str();
+  EXPECT_TRUE(c.force_cross_check.enabled);
+  EXPECT_EQ(c.force_cross_check.area_a_m2, 2.0e-3);
+  EXPECT_EQ(c.force_cross_check.area_b_m2, 1.0e-3);
+  EXPECT_EQ(c.force_cross_check.tolerance_N, 500.0);
+  EXPECT_EQ(c.force_cross_check.persistence, 3u);
+}
+
+// The load cell against A_a p_a - A_b p_b: within the tolerance valid; beyond it for
+// `persistence` cycles marked disagrees (and only then), valid again once back within.
+TEST(ForceCrossCheck, MarksTheLoadCellWhenItContradictsThePressuresForPersistenceCycles) {
+  ChannelSafety c;
+  c.force_cross_check = {true, 2.0e-3, 1.0e-3, 500.0, 3};
+  Supervisor sup({c}, nullptr);
+  Sample s;
+  auto& y = s.ch[0];
+  y.pressure_a_Pa = 5.0e6;  // 2e-3 * 5e6 - 1e-3 * 2e6 = 8000 N hydraulic
+  y.pressure_b_Pa = 2.0e6;
+  const auto cycle = [&](double load_cell_N) {
+    y.force_N = load_cell_N;
+    for (auto& f : y.fault) f = Fault::none;
+    sup.validate(s, 1e-3, {});
+    return y.fault[static_cast<std::size_t>(Signal::force)];
+  };
+  EXPECT_EQ(cycle(8400.0), Fault::none);       // 400 N: friction and inertia
+  EXPECT_EQ(cycle(8600.0), Fault::none);       // beyond, 1st cycle
+  EXPECT_EQ(cycle(7300.0), Fault::none);       // 2nd
+  EXPECT_EQ(cycle(8700.0), Fault::disagrees);  // 3rd
+  EXPECT_EQ(cycle(8100.0), Fault::none);
+  // A pressure the HAL disowns disables the check rather than accusing the load cell.
+  y.fault[static_cast<std::size_t>(Signal::pressure_a)] = Fault::below_range;
+  for (int i = 0; i < 5; ++i) {
+    y.force_N = 0.0;
+    y.fault[static_cast<std::size_t>(Signal::force)] = Fault::none;
+    y.fault[static_cast<std::size_t>(Signal::pressure_a)] = Fault::below_range;
+    sup.validate(s, 1e-3, {});
+    EXPECT_EQ(y.fault[static_cast<std::size_t>(Signal::force)], Fault::none);
+  }
 }
 
 }  // namespace
