@@ -74,6 +74,27 @@ struct ChannelSample {
     return fault[static_cast<std::size_t>(s)] == Fault::none;
   }
   void mark(Signal s, Fault f) noexcept { fault[static_cast<std::size_t>(s)] = f; }
+  // The measured value of signal s.
+  [[nodiscard]] double value(Signal s) const noexcept {
+    switch (s) {
+      case Signal::force:
+        return force_N;
+      case Signal::position:
+        return position_m;
+      case Signal::pressure_a:
+        return pressure_a_Pa;
+      case Signal::pressure_b:
+        return pressure_b_Pa;
+      case Signal::supply:
+        return supply_Pa;
+      case Signal::return_line:
+        return return_Pa;
+      case Signal::far_end_position:
+      case Signal::count:
+        break;
+    }
+    return far_end_position_m;
+  }
   // Load pressure of a symmetric cylinder, Pa (paper 000's P_L, paper 001's P_L).
   [[nodiscard]] double load_pressure_Pa() const noexcept { return pressure_a_Pa - pressure_b_Pa; }
 };
@@ -122,12 +143,12 @@ struct CommandSet {
 enum class ControlledVariable : std::uint8_t { force, position };
 
 // The measured value of a channel's controlled variable, and the signal that carries it.
-[[nodiscard]] inline double controlled_value(const ChannelSample& y,
-                                             ControlledVariable v) noexcept {
-  return v == ControlledVariable::force ? y.force_N : y.position_m;
-}
 [[nodiscard]] inline Signal controlled_signal(ControlledVariable v) noexcept {
   return v == ControlledVariable::force ? Signal::force : Signal::position;
+}
+[[nodiscard]] inline double controlled_value(const ChannelSample& y,
+                                             ControlledVariable v) noexcept {
+  return y.value(controlled_signal(v));
 }
 
 }  // namespace rig

@@ -155,9 +155,10 @@ std::string reset_and_rearm(const Case& c, const std::filesystem::path& out) {
   sim::Injection j = c.injection;
   j.duration_s = static_cast<double>(c.max_cycles) * kPeriod_s + 0.05;
   sim.inject(j);
+  // No end of its own: the test drives the commands from here.
   rt::RunPlan plan = setup.plan;
-  plan.duration_s = 1e6;
-  rt::RunSequence sequence({plan.low_s, plan.high_s, plan.duration_s, 1e6, 1e6});
+  plan.duration_s = plan.post_fault_s = plan.hold_timeout_s = 1e6;
+  rt::RunSequence sequence(rt::sequence_plan(plan));
   safety::EventLog events(4096);
   rt::CycleIo io;
   io.events = &events;

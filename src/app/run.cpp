@@ -97,8 +97,7 @@ RunResult run_rig(RigSetup& setup, const ProgressFn& progress, const WarnFn& war
     windows.push_back(telemetry::resolve_window(setup.metrics.window, setup.plan.duration_s,
                                                 c.reference->period_s()));
   }
-  rt::RunSequence sequence({setup.plan.low_s, setup.plan.high_s, setup.plan.duration_s,
-                            setup.plan.post_fault_s, setup.plan.hold_timeout_s});
+  rt::RunSequence sequence(rt::sequence_plan(setup.plan));
   safety::OutputGate gate;
   safety::Heartbeat heartbeat;
   safety::EventLog events(4096);

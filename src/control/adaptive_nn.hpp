@@ -78,8 +78,7 @@ class AdaptiveNn final : public Controller {
   [[nodiscard]] StepStatus step(const StepInput& in, ChannelCommand& out) noexcept override;
   [[nodiscard]] std::span<const std::string_view> internal_names() const noexcept override;
   [[nodiscard]] std::uint32_t feedbacks() const noexcept override {
-    return signal_bit(Signal::force) | signal_bit(Signal::position) |
-           signal_bit(Signal::pressure_a) | signal_bit(Signal::pressure_b);
+    return kPistonStateSignals | signal_bit(Signal::force);
   }
   void internals(std::span<double> out) const noexcept override;
 

@@ -92,9 +92,9 @@ class Lsfi final : public Controller {
   [[nodiscard]] StepStatus step(const StepInput& in, ChannelCommand& out) noexcept override;
   [[nodiscard]] std::span<const std::string_view> internal_names() const noexcept override;
   [[nodiscard]] std::uint32_t feedbacks() const noexcept override {
-    const std::uint32_t states = signal_bit(Signal::position) | signal_bit(Signal::pressure_a) |
-                                 signal_bit(Signal::pressure_b);
-    return p_.integral_of == LsfiIntegral::load_force ? states | signal_bit(Signal::force) : states;
+    return p_.integral_of == LsfiIntegral::load_force
+               ? kPistonStateSignals | signal_bit(Signal::force)
+               : kPistonStateSignals;
   }
   void internals(std::span<double> out) const noexcept override;
 

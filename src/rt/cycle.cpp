@@ -102,8 +102,8 @@ void Cycle::compute_commands() noexcept {
   for (std::size_t i = 0; i < channels_.size(); ++i) {
     Channel& c = channels_[i];
     const ChannelSample& y = sample_.ch[i];
-    const double e = reference_.ch[i].target.value - controlled_value(y, c.controlled);
-    keep(supervisor_.check_measured(i, y, e, stamp_));
+    error_[i] = reference_.ch[i].target.value - controlled_value(y, c.controlled);
+    keep(supervisor_.check_measured(i, y, error_[i], stamp_));
 
     ChannelCommand& u = command_.ch[i];
     u = {};
@@ -210,11 +210,7 @@ bool Cycle::step(double t_s, std::uint64_t cycle, std::int64_t wake_mono_ns,
 
   const StationState state = supervisor_.state();
   if (state == StationState::running || state == StationState::stopping) {
-    for (std::size_t i = 0; i < channels_.size(); ++i) {
-      const double e =
-          reference_.ch[i].target.value - controlled_value(sample_.ch[i], channels_[i].controlled);
-      metrics_[i].update(stamp_.t_s, e);
-    }
+    for (std::size_t i = 0; i < channels_.size(); ++i) metrics_[i].update(stamp_.t_s, error_[i]);
   }
 
   record_.compute_us = 1e-3 * static_cast<double>(monotonic_ns() - wake_mono_ns);
@@ -235,7 +231,7 @@ void Cycle::fill_record(std::uint64_t cycle, double latency_us) noexcept {
     auto& rec = record_.ch[i];
     rec.reference = reference_.ch[i].target.value;
     rec.y = sample_.ch[i];
-    rec.error = rec.reference - controlled_value(rec.y, channels_[i].controlled);
+    rec.error = error_[i];
     rec.u = command_.ch[i];
     channels_[i].controller->internals(rec.internals);
   }

@@ -46,6 +46,11 @@ struct RunPlan {
   double hold_timeout_s = 5.0;  // a one-shot run stops a test held this long
 };
 
+// The one-shot run's operator sequence of a plan.
+[[nodiscard]] inline SequencePlan sequence_plan(const RunPlan& p) noexcept {
+  return {p.low_s, p.high_s, p.duration_s, p.post_fault_s, p.hold_timeout_s};
+}
+
 // What the cycle reports to besides the HAL; every member may be null.
 struct CycleIo {
   telemetry::Writer* telemetry = nullptr;
@@ -85,13 +90,11 @@ class Cycle {
   [[nodiscard]] const telemetry::MetricsAccumulator& metrics(std::size_t ch) const noexcept {
     return metrics_[ch];
   }
-  [[nodiscard]] const Sample& last_sample() const noexcept { return sample_; }
   [[nodiscard]] const CommandSet& last_command() const noexcept { return command_; }
   [[nodiscard]] const ReferenceSet& last_reference() const noexcept { return reference_; }
   [[nodiscard]] double last_compute_us() const noexcept { return record_.compute_us; }
   // Test time of the last step: loop time since the test's start (negative before it).
   [[nodiscard]] double test_time_s() const noexcept { return stamp_.t_s; }
-  [[nodiscard]] const Program& program() const noexcept { return program_; }
 
  private:
   void apply(safety::Command c) noexcept;
@@ -111,6 +114,7 @@ class Cycle {
   std::array<telemetry::MetricsAccumulator, kMaxChannels> metrics_{};
   Sample sample_;
   ReferenceSet reference_;
+  std::array<double, kMaxChannels> error_{};  // this cycle's reference - controlled value
   CommandSet command_;
   telemetry::Record record_;
   safety::Stamp stamp_;

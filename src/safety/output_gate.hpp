@@ -42,8 +42,9 @@ enum class GatedWrite : std::uint8_t {
 };
 
 class OutputGate {
-  static_assert(std::atomic<bool>::is_always_lock_free,
-                "revoke() is called from signal handlers: the flag must be lock-free");
+  static_assert(std::atomic<bool>::is_always_lock_free &&
+                    std::atomic<FaultCode>::is_always_lock_free,
+                "revoke() is called from signal handlers: flag and reason must be lock-free");
 
  public:
   // RT thread only. Writes `command` unless the gate is revoked; see the protocol above. A

@@ -19,13 +19,12 @@ void Supervisor::validate(Sample& sample, double dt_s, Stamp at) noexcept {
   for (std::size_t ch = 0; ch < channels_.size(); ++ch) {
     ChannelState& c = channels_[ch];
     ChannelSample& y = sample.ch[ch];
-    const std::array<double, kSignalCount> v{y.force_N,           y.position_m, y.pressure_a_Pa,
-                                             y.pressure_b_Pa,     y.supply_Pa,  y.return_Pa,
-                                             y.far_end_position_m};
     for (std::size_t s = 0; s < kSignalCount; ++s) {
       const Fault hal = y.fault[s];
       // A signal the rig does not wire is not a fault; it stays marked missing.
-      Fault f = hal == Fault::missing ? hal : c.validators[s].update(v[s], hal, dt_s);
+      Fault f = hal == Fault::missing
+                    ? hal
+                    : c.validators[s].update(y.value(static_cast<Signal>(s)), hal, dt_s);
       if (s == static_cast<std::size_t>(Signal::force) && f == Fault::none) f = cross_check(c, y);
       y.fault[s] = f;
       if (f == c.fault[s] || f == Fault::missing) {
@@ -37,15 +36,16 @@ void Supervisor::validate(Sample& sample, double dt_s, Stamp at) noexcept {
               f == Fault::none ? EventKind::signal_valid : EventKind::signal_invalid,
               static_cast<std::uint8_t>(ch), q};
       e.fault = f;
-      e.value = v[s];
+      e.value = y.value(static_cast<Signal>(s));
       emit(e);
       c.fault[s] = f;
     }
     if (loop_closed(state_)) {
       for (std::size_t s = 0; s < kSignalCount; ++s) {
         if (c.config.uses(static_cast<Signal>(s)) && y.fault[s] != Fault::none) {
-          trip({FaultCode::invalid_feedback, static_cast<std::uint8_t>(ch), at.t_s, v[s], 0.0,
-                quantity_of(static_cast<Signal>(s)), Action::interlock},
+          trip({FaultCode::invalid_feedback, static_cast<std::uint8_t>(ch), at.t_s,
+                y.value(static_cast<Signal>(s)), 0.0, quantity_of(static_cast<Signal>(s)),
+                Action::interlock},
                at);
         }
       }
@@ -130,12 +130,10 @@ Action Supervisor::check_measured(std::size_t ch, const ChannelSample& y, double
   const auto keep = [&worst](Action a) {
     if (more_severe(a, worst)) worst = a;
   };
-  const std::array<double, kSignalCount> v{y.force_N,           y.position_m, y.pressure_a_Pa,
-                                           y.pressure_b_Pa,     y.supply_Pa,  y.return_Pa,
-                                           y.far_end_position_m};
   for (std::size_t s = 0; s < kSignalCount; ++s) {
     // An invalid value says nothing about the quantity; the validity checks handle it.
-    const double value = y.fault[s] == Fault::none ? v[s] : std::nan("");
+    const auto signal = static_cast<Signal>(s);
+    const double value = y.valid(signal) ? y.value(signal) : std::nan("");
     keep(evaluate(ch, quantity_of(static_cast<Signal>(s)), value, at));
   }
   const double velocity = y.valid(Signal::position) ? y.velocity_mps : std::nan("");

@@ -55,9 +55,6 @@ class Supervisor {
   [[nodiscard]] bool feedbacks_valid() const noexcept;
   // The conditions a command is judged against, as of the last cycle.
   [[nodiscard]] Conditions conditions(bool outputs_revoked) const noexcept;
-  [[nodiscard]] const ChannelSafety& channel(std::size_t ch) const noexcept {
-    return channels_[ch].config;
-  }
 
  private:
   struct ChannelState {

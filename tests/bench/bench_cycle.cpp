@@ -28,8 +28,7 @@ void run_setup(benchmark::State& state, rig::app::RigSetup setup) {
   const auto csv = std::filesystem::temp_directory_path() / "rigd_bench_cycle.csv";
   (void)writer.start(csv, {});
   // The daemon's full set of reporting: events, gate, heartbeat, flight recorder, sequence.
-  rig::rt::RunSequence sequence(
-      {setup.plan.low_s, setup.plan.high_s, setup.plan.duration_s, setup.plan.post_fault_s, 1.0});
+  rig::rt::RunSequence sequence(rig::rt::sequence_plan(setup.plan));
   rig::safety::EventLog events(4096);
   rig::safety::OutputGate gate;
   rig::safety::Heartbeat heartbeat;

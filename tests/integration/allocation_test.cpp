@@ -30,8 +30,7 @@ long allocations_over_cycles(app::RigSetup setup, int cycles) {
   setup.plan.duration_s = 1e6;  // steady state: no stop within the counted cycles
   // Everything the daemon's cycle reports to: events, the output gate, the heartbeat, the
   // flight recorder and the run sequence.
-  rt::RunSequence sequence({setup.plan.low_s, setup.plan.high_s, setup.plan.duration_s,
-                            setup.plan.post_fault_s, setup.plan.hold_timeout_s});
+  rt::RunSequence sequence(rt::sequence_plan(setup.plan));
   safety::EventLog events(4096);
   safety::OutputGate gate;
   safety::Heartbeat heartbeat;

@@ -355,8 +355,7 @@ RunResult run_one(const RunSpec& spec,
   bounds.null_counts = hal::volts_to_counts(0.0, dac);
   bounds.lsb_V = (dac.max_V - dac.min_V) / static_cast<double>(dac.max_count);
 
-  rt::RunSequence sequence({setup.plan.low_s, setup.plan.high_s, setup.plan.duration_s,
-                            setup.plan.post_fault_s, setup.plan.hold_timeout_s});
+  rt::RunSequence sequence(rt::sequence_plan(setup.plan));
   safety::EventLog events(kEventCapacity);
   safety::OutputGate gate;
   telemetry::FlightRecorder recorder(setup.recorder, setup.loop.period_s);

@@ -16,6 +16,9 @@ namespace rig::control {
 [[nodiscard]] constexpr std::uint32_t signal_bit(Signal s) noexcept {
   return std::uint32_t{1} << static_cast<unsigned>(s);
 }
+// The piston's hydraulic state, what the model-based laws (NLC, LSFI, TVCRC, the NN) read.
+inline constexpr std::uint32_t kPistonStateSignals =
+    signal_bit(Signal::position) | signal_bit(Signal::pressure_a) | signal_bit(Signal::pressure_b);
 
 struct StepInput {
   const ChannelSample& y;     // measured (and estimated) signals of this channel

@@ -249,8 +249,7 @@ TEST(Interlock, RunEndsAfterPostFaultTimeWithOutputsSafe) {
   Harness h;
   h.plan.post_fault_s = 0.005;
   h.hal.script = [&](Sample& s) { s.ch[0].force_N = s.t_s > 0.0095 ? 1e6 : 0.0; };
-  RunSequence sequence(
-      {h.plan.low_s, h.plan.high_s, h.plan.duration_s, h.plan.post_fault_s, h.plan.hold_timeout_s});
+  RunSequence sequence(sequence_plan(h.plan));
   CycleIo io;
   io.sequence = &sequence;
   Cycle c(h.hal, h.channels, io, h.plan, {});
