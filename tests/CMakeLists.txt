@@ -33,6 +33,19 @@ if(RIG_HAL_SIM)
   rig_test(sim unit/sim DEPS rig::hal_sim rig::core)
   rig_test(integration integration DEPS rig_app rig::hal_sim rig::core)
 endif()
+if(RIG_HAL_DAQ)
+  rig_test(daq unit/daq DEPS rig::hal_daq rig::core)
+  if(RIG_HAL_COMEDI)
+    rig_test(comedi unit/comedi DEPS rig::hal_comedi rig::hal_daq rig::core)
+  endif()
+  if(RIG_HAL_PCI1716)
+    rig_test(pci1716 unit/pci1716 DEPS rig::hal_pci1716 rig::hal_daq rig::core)
+  endif()
+endif()
+# Tests against real kernel drivers in a qemu VM (tests/vm, label vm).
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/vm/CMakeLists.txt)
+  add_subdirectory(vm)
+endif()
 
 # Every shipped rig configuration and scenario must validate (plant files under config/rigs are read
 # through them).
