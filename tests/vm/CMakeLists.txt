@@ -1,0 +1,30 @@
+# Tests against the real comedi (and, for issue 7, vcan) kernel drivers: each ctest entry boots
+# Debian's kernel under qemu (scripts/vm/run.sh) and runs a guest script chrooted into the host's
+# read-only /. They skip (77) with the reason where qemu, busybox-static or the kernel package
+# cannot be had. tests/vm/README.md describes the harness and what comedi_test does.
+set(RIG_VM_RUN ${PROJECT_SOURCE_DIR}/scripts/vm/run.sh)
+set(RIG_VM_GUEST_TIMEOUT_S 240)
+
+# rig_vm_test(<name> <guest script> [ARGS ...]) adds ctest entry vm.<name>; its console log and
+# files land in <build>/tests/vm/results/<name>.
+function(rig_vm_test name guest)
+  cmake_parse_arguments(ARG "" "" "ARGS" ${ARGN})
+  add_test(NAME vm.${name}
+           COMMAND ${RIG_VM_RUN} ${CMAKE_CURRENT_SOURCE_DIR}/guest/${guest}
+                   ${CMAKE_CURRENT_BINARY_DIR}/results/${name} ${RIG_VM_GUEST_TIMEOUT_S} ${ARG_ARGS}
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties(vm.${name} PROPERTIES LABELS vm SKIP_RETURN_CODE 77 TIMEOUT 300)
+endfunction()
+
+find_package(PkgConfig)
+if(PkgConfig_FOUND)
+  pkg_check_modules(RIG_VM_COMEDILIB IMPORTED_TARGET comedilib)
+endif()
+if(NOT RIG_VM_COMEDILIB_FOUND)
+  message(STATUS "tests/vm: comedilib not found (libcomedi-dev); no comedi VM tests")
+  return()
+endif()
+
+add_executable(comedi_probe comedi_probe.cpp)
+target_link_libraries(comedi_probe PRIVATE PkgConfig::RIG_VM_COMEDILIB rig_warnings)
+rig_vm_test(comedi_test_smoke comedi_smoke.sh ARGS $<TARGET_FILE:comedi_probe>)
