@@ -35,9 +35,6 @@ struct SimConfig {
   std::vector<Injection> faults;    // resolved (sim/injection.hpp)
 };
 
-// The YAML key of each Signal, in Signal order.
-inline constexpr std::array<const char*, kSignalCount> kSignalKeys{
-    "force", "position", "pressure_a", "pressure_b", "supply", "return_line", "far_end_position"};
 
 // Defaults of a plant's sensors: 4-20 mA transmitters spanning 1.25 x the stall force, 1.2 x the
 // stroke, 1.25 x the relief pressure; 16-bit A/D on 0..10 V; no noise.

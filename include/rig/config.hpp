@@ -125,6 +125,10 @@ class Reader {
   // Reports every key present in the map but never declared. Call once after reading.
   void done();
 
+  // "file:line:column: key.path" of `key` in this map: for errors found after reading, when a
+  // device is opened (the channel the board does not have), so they still point into the file.
+  [[nodiscard]] std::string locate_key(std::string_view key) const;
+
   [[nodiscard]] const std::string& path() const noexcept { return path_; }
   [[nodiscard]] const std::string& file() const noexcept { return file_; }
   [[nodiscard]] bool ok() const noexcept { return ctx_->errors.empty(); }

@@ -27,6 +27,10 @@ enum class Signal : std::uint8_t {
 };
 inline constexpr std::size_t kSignalCount = static_cast<std::size_t>(Signal::count);
 
+// The YAML key of each Signal, in Signal order (a backend's channel map: `inputs: {force: ...}`).
+inline constexpr std::array<const char*, kSignalCount> kSignalKeys{
+    "force", "position", "pressure_a", "pressure_b", "supply", "return_line", "far_end_position"};
+
 // Why a signal is not usable this cycle (none = valid).
 enum class Fault : std::uint8_t {
   none = 0,

@@ -3,13 +3,26 @@
 #ifdef RIG_HAVE_HAL_SIM
 #include "sim/sim_backend.hpp"
 #endif
+#ifdef RIG_HAVE_HAL_DAQ
+#include "daq/daq_backend.hpp"
+#endif
 
 namespace rig::app {
+
+#ifdef RIG_HAVE_HAL_DAQ
+daq::DeviceDrivers device_drivers() {
+  daq::DeviceDrivers drivers;
+  return drivers;
+}
+#endif
 
 std::vector<std::string> backend_names() {
   std::vector<std::string> names;
 #ifdef RIG_HAVE_HAL_SIM
   names.emplace_back("sim");
+#endif
+#ifdef RIG_HAVE_HAL_DAQ
+  names.emplace_back("daq");
 #endif
   return names;
 }
@@ -22,6 +35,12 @@ std::unique_ptr<hal::Backend> make_backend(config::Reader& hal, std::size_t chan
   if (name == "sim") {
     auto sim = hal.child("sim");
     backend = sim::make_backend(sim, channels, period_s);
+  }
+#endif
+#ifdef RIG_HAVE_HAL_DAQ
+  if (name == "daq") {
+    auto daq = hal.child("daq");
+    backend = daq::make_backend(daq, channels, device_drivers());
   }
 #endif
   if (!backend && hal.ok()) {

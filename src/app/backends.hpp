@@ -8,6 +8,9 @@
 
 #include "rig/config.hpp"
 #include "rig/hal/backend.hpp"
+#ifdef RIG_HAVE_HAL_DAQ
+#include "daq/daq_config.hpp"
+#endif
 
 namespace rig::app {
 
@@ -17,5 +20,10 @@ std::unique_ptr<hal::Backend> make_backend(config::Reader& hal, std::size_t chan
                                            double period_s);
 
 std::vector<std::string> backend_names();
+
+#ifdef RIG_HAVE_HAL_DAQ
+// The data-acquisition device drivers this build has (hal.daq.devices[].driver).
+daq::DeviceDrivers device_drivers();
+#endif
 
 }  // namespace rig::app

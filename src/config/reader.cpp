@@ -141,6 +141,10 @@ std::string Reader::where(std::string_view key) const {
   return locate(key_path(key), map.IsMap() && n.IsDefined() ? n.Mark() : node_.Mark());
 }
 
+std::string Reader::locate_key(std::string_view key) const {
+  return where(key) + ": " + key_path(key);
+}
+
 void Reader::fail(std::string_view key, std::string message) {
   if (silent_) return;
   ctx_->errors.push_back({where(key), key_path(key), std::move(message)});

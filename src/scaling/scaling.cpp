@@ -45,8 +45,16 @@ std::uint32_t volts_to_counts(double volts, const Converter& dac) noexcept {
 }
 
 Reading to_si(std::uint32_t counts, const Converter& adc, const InputScaling& s) noexcept {
-  const double volts = counts_to_volts(counts, adc);
+  return volts_to_si(counts_to_volts(counts, adc), counts == 0 || counts >= adc.max_count, s);
+}
+
+Reading volts_to_si(double volts, bool at_range_end, const InputScaling& s) noexcept {
   Reading out;
+  if (!std::isfinite(volts)) {
+    out.si = volts;
+    out.fault = Fault::non_finite;
+    return out;
+  }
   if (s.kind == InputScaling::Kind::linear) {
     out.si = s.gain * volts + s.offset;
   } else {
@@ -63,7 +71,7 @@ Reading to_si(std::uint32_t counts, const Converter& adc, const InputScaling& s)
       return out;
     }
   }
-  if (counts == 0 || counts >= adc.max_count) out.fault = Fault::saturated;
+  if (at_range_end) out.fault = Fault::saturated;
   return out;
 }
 

@@ -38,6 +38,9 @@ struct Reading {
 // RT. Counts -> SI value with validity: A/D range ends -> saturated; NE 43 below 3.6 mA ->
 // below_range, above 21 mA -> above_range.
 Reading to_si(std::uint32_t counts, const Converter& adc, const InputScaling& s) noexcept;
+// RT. The same from a calibrated voltage (a board whose driver calibrates counts -> volts,
+// rig/hal/daq.hpp); `at_range_end` = the converter read 0 or its maxdata.
+Reading volts_to_si(double volts, bool at_range_end, const InputScaling& s) noexcept;
 // RT. The exact inverse of to_si's scaling, quantised to counts (for the sim's signal chain).
 std::uint32_t to_counts(double si, const Converter& adc, const InputScaling& s) noexcept;
 // RT. Volts -> counts for a D/A, clamped to the converter range.
