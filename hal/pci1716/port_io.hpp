@@ -18,6 +18,8 @@ class PortIo {
   [[nodiscard]] virtual bool read16(std::uint16_t offset, std::uint16_t& value) noexcept = 0;
   [[nodiscard]] virtual bool write16(std::uint16_t offset, std::uint16_t value) noexcept = 0;
   [[nodiscard]] virtual bool write8(std::uint16_t offset, std::uint8_t value) noexcept = 0;
+  // The errno of the last failed access (0 = none or not known), for non-RT error messages.
+  [[nodiscard]] virtual int last_error() const noexcept { return 0; }
 };
 
 }  // namespace rig::pci1716
