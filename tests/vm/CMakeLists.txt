@@ -28,3 +28,12 @@ endif()
 add_executable(comedi_probe comedi_probe.cpp)
 target_link_libraries(comedi_probe PRIVATE PkgConfig::RIG_VM_COMEDILIB rig_warnings)
 rig_vm_test(comedi_test_smoke comedi_smoke.sh ARGS $<TARGET_FILE:comedi_probe>)
+
+# ComediDevice against comedi_test (hal/comedi). The binary runs in the guest; on the host it
+# skips every test.
+if(TARGET rig::hal_comedi AND EXISTS ${PROJECT_SOURCE_DIR}/hal/comedi/comedi_device.hpp)
+  find_package(GTest REQUIRED)
+  add_executable(test_comedi_vm comedi_device_vm_test.cpp)
+  target_link_libraries(test_comedi_vm PRIVATE rig::hal_comedi GTest::gtest_main rig_warnings)
+  rig_vm_test(comedi_backend comedi_backend.sh ARGS $<TARGET_FILE:test_comedi_vm>)
+endif()
