@@ -10,6 +10,7 @@
 #include "app/compare_command.hpp"
 #include "app/exit_codes.hpp"
 #include "app/fault_matrix.hpp"
+#include "app/hardware_commands.hpp"
 #include "app/run_command.hpp"
 
 namespace rig::app {
@@ -36,6 +37,17 @@ usage:
       records, reset and re-arm); writes DIR/fault-matrix.json. Exit 3 if a row fails.
   rigd check-config FILE...
       Validates rig files and scenarios and prints every error (file:line:column: key: message).
+  rigd safe-outputs --config FILE
+      Drives every output of the rig file's HAL to its safe value (valves at null, hydraulics
+      off) and exits: the systemd unit's stop hook, since a D/A holds its last value when the
+      process dies.
+  rigd hwcheck --config FILE [--loopback OUTDEV:CH=INDEV:CH] [--points N] [--samples N]
+               [--tolerance-mV X]
+      Commissioning of a hal.backend: daq rig: lists boards, subdevices, ranges and
+      calibration, reads every configured channel (raw counts, volts, scaled value, fault) and,
+      with --loopback, writes a voltage staircase on an analog output wired to an analog input
+      and prints the gain and offset errors (exit 4 when the largest error exceeds the
+      tolerance, default 20 mV).
   rigd --help
 
 exit codes: 0 ok, 1 usage, 2 configuration error, 3 fault during the run, 4 HAL error,
@@ -114,6 +126,8 @@ int main_entry(int argc, char** argv) {
     return compare_command(options);
   }
   if (command == "fault-matrix") return fault_matrix_command(args);
+  if (command == "safe-outputs") return safe_outputs_command(args);
+  if (command == "hwcheck") return hwcheck_command(args);
   if (command == "check-config" || command == "--check-config") {
     if (args.empty()) {
       std::cerr << "rigd check-config: name at least one FILE\n";
