@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Installs rigd's build and test dependencies from Debian 12's packages (clang with its libFuzzer
-# and sanitizer runtimes for scripts/fuzz.sh). Works as root and, for other users, through sudo.
+# and sanitizer runtimes for scripts/fuzz.sh; comedilib for hal/comedi; qemu, busybox and the
+# tools the VM tests put in their guest, scripts/vm). Works as root and, for other users, through sudo.
 # Skips apt-get entirely when everything is already installed.
 set -euo pipefail
 
@@ -10,6 +11,8 @@ packages=(
   libgtest-dev libgmock-dev googletest libbenchmark-dev
   libsystemd-dev rt-tests
   clang libclang-rt-14-dev
+  libcomedi-dev libcomedi0
+  qemu-system-x86 busybox-static cpio kmod iproute2 can-utils
 )
 
 missing=()

@@ -51,7 +51,8 @@ endif()
 # through them).
 if(TARGET rigd)
   file(GLOB shipped_configs CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/config/*.yaml
-                                              ${PROJECT_SOURCE_DIR}/config/scenarios/*.yaml)
+                                              ${PROJECT_SOURCE_DIR}/config/scenarios/*.yaml
+                                              ${PROJECT_SOURCE_DIR}/config/hardware/*.yaml)
   add_test(NAME ShippedConfigs.AllValidate COMMAND rigd check-config ${shipped_configs})
 endif()
 
