@@ -38,13 +38,13 @@ struct Wanted {
 Wanted wanted(daq::SubdeviceKind kind) {
   switch (kind) {
     case daq::SubdeviceKind::analog_input:
-      return {{COMEDI_SUBD_AI, 0}, 1, "analog_input"};
+      return {{COMEDI_SUBD_AI, 0}, 1, "analog input"};
     case daq::SubdeviceKind::analog_output:
-      return {{COMEDI_SUBD_AO, 0}, 1, "analog_output"};
+      return {{COMEDI_SUBD_AO, 0}, 1, "analog output"};
     case daq::SubdeviceKind::digital_input:
-      return {{COMEDI_SUBD_DI, COMEDI_SUBD_DIO}, 2, "digital_input or digital_io"};
+      return {{COMEDI_SUBD_DI, COMEDI_SUBD_DIO}, 2, "digital input or digital I/O"};
     default:
-      return {{COMEDI_SUBD_DO, COMEDI_SUBD_DIO}, 2, "digital_output or digital_io"};
+      return {{COMEDI_SUBD_DO, COMEDI_SUBD_DIO}, 2, "digital output or digital I/O"};
   }
 }
 
