@@ -93,29 +93,38 @@ std::pair<LineRef, LineRef> DaqBackend::add_loopback(std::size_t out_device,
           {in_device, i.plan.analog_inputs.size() - 1}};
 }
 
+// Every device is tried even after one fails: the ones that open are driven safe at once, so a
+// missing A/D card cannot leave the valve D/A holding its last value (rigd safe-outputs relies
+// on it). Each failure is reported, one per line.
 SetupResult DaqBackend::open() {
+  std::string errors;
   for (std::size_t d = 0; d < config_.devices.size(); ++d) {
     auto& e = config_.devices[d];
-    if (auto r = e.device->open(); !r) return SetupResult::failure(locate(e, r.reason));
-    if (auto r = e.device->configure(e.plan, resolved_[d]); !r) {
-      e.device->close();
-      return SetupResult::failure(locate(e, r.reason));
+    auto r = e.device->open();
+    if (r) {
+      r = e.device->configure(e.plan, resolved_[d]);
+      if (!r) e.device->close();
     }
-    if (auto r = e.device->write_safe(); !r) return SetupResult::failure(locate(e, r.reason));
+    if (r) {
+      open_[d] = true;
+      r = e.device->write_safe();
+    }
+    if (!r) errors += (errors.empty() ? "" : "\n") + locate(e, r.reason);
   }
-  opened_ = true;
-  return SetupResult::success();
+  return errors.empty() ? SetupResult::success() : SetupResult::failure(errors);
 }
 
 void DaqBackend::close() noexcept {
-  if (!opened_) return;
-  for (auto& e : config_.devices) e.device->close();
-  opened_ = false;
+  for (std::size_t d = 0; d < config_.devices.size(); ++d) {
+    if (open_[d]) config_.devices[d].device->close();
+    open_[d] = false;
+  }
 }
 
 void DaqBackend::safe() noexcept {
-  if (!opened_) return;
-  for (auto& e : config_.devices) e.device->safe();
+  for (std::size_t d = 0; d < config_.devices.size(); ++d) {
+    if (open_[d]) config_.devices[d].device->safe();
+  }
 }
 
 StepStatus DaqBackend::read(Sample& sample) noexcept {

@@ -12,6 +12,7 @@
 // device's is (rig/hal/daq.hpp).
 
 #include <array>
+#include <atomic>
 #include <cstddef>
 #include <memory>
 #include <string>
@@ -42,7 +43,8 @@ class DaqBackend final : public hal::Backend {
   ~DaqBackend() override;
 
   // Non-RT. Opens and configures every device, then writes its safe values. An error names the
-  // YAML key of the line the device refused (file:line:column) and the device's reason.
+  // YAML key of the line the device refused (file:line:column) and the device's reason; the
+  // devices that did open are left open and safe (close() releases them).
   [[nodiscard]] SetupResult open() override;
   void close() noexcept override;
   // RT. Error when any device's read fails; that device's signals are then marked stale.
@@ -84,7 +86,7 @@ class DaqBackend final : public hal::Backend {
   std::vector<hal::daq::OutputFrame> out_;
   std::vector<hal::daq::OutputFrame> safe_out_;
   std::array<bool, kMaxDevices> read_ok_{};
-  bool opened_ = false;
+  std::array<std::atomic<bool>, kMaxDevices> open_{};  // safe() may read it from any thread
 };
 
 // Non-RT. Builds the backend from the reader of hal.daq; errors land in its context.

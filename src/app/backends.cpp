@@ -6,12 +6,24 @@
 #ifdef RIG_HAVE_HAL_DAQ
 #include "daq/daq_backend.hpp"
 #endif
+#ifdef RIG_HAVE_HAL_COMEDI
+#include "comedi/comedi_device.hpp"
+#endif
+#ifdef RIG_HAVE_HAL_PCI1716
+#include "pci1716/pci1716_device.hpp"
+#endif
 
 namespace rig::app {
 
 #ifdef RIG_HAVE_HAL_DAQ
 daq::DeviceDrivers device_drivers() {
   daq::DeviceDrivers drivers;
+#ifdef RIG_HAVE_HAL_COMEDI
+  drivers.emplace("comedi", &comedi::make_comedi_device);
+#endif
+#ifdef RIG_HAVE_HAL_PCI1716
+  drivers.emplace("pci1716", &pci1716::make_pci1716_device);
+#endif
   return drivers;
 }
 #endif

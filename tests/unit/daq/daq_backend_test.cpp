@@ -33,6 +33,7 @@ station:
 
 struct Rig {
   FakeBoard board;
+  FakeBoard second_board;  // the device named "second", if the YAML has one
   FakeDevice* device = nullptr;
   std::vector<config::Error> errors;
   std::unique_ptr<DaqBackend> backend;
@@ -40,6 +41,9 @@ struct Rig {
   explicit Rig(const std::string& yaml, std::size_t channels = 1) {
     DeviceDrivers drivers{{"fake", [this](std::string name, config::Reader& r) {
                              r.done();
+                             if (name == "second") {
+                               return std::make_unique<FakeDevice>(name, second_board);
+                             }
                              auto d = std::make_unique<FakeDevice>(std::move(name), board);
                              device = d.get();
                              return d;
@@ -222,6 +226,25 @@ TEST(DaqBackend, OpenFailureNamesTheDevice) {
   ASSERT_FALSE(r);
   EXPECT_NE(r.reason.find("device 'io'"), std::string::npos) << r.reason;
   EXPECT_NE(r.reason.find("cannot open /dev/fake"), std::string::npos) << r.reason;
+}
+
+TEST(DaqBackend, DevicesThatOpenAreDrivenSafeEvenWhenAnotherFails) {
+  Rig rig(R"(
+devices: [{name: io, driver: fake}, {name: second, driver: fake}]
+channels:
+  - inputs:
+      force: {device: io, channel: 0, scaling: {kind: linear, gain: 1}}
+    valve: {device: second, channel: 2, null_V: -0.1}
+)");
+  ASSERT_TRUE(rig.errors.empty()) << joined(rig.errors);
+  rig.board.fail_open = true;
+  rig.second_board.output_V[2] = 7.0;  // the valve D/A's last value before rigd started
+  const auto r = rig.backend->open();
+  EXPECT_FALSE(r);
+  EXPECT_DOUBLE_EQ(rig.second_board.output_V[2], -0.1) << "the valve must go to its null";
+  rig.backend->close();
+  EXPECT_EQ(rig.second_board.calls.back(), "close");
+  EXPECT_EQ(rig.board.calls, (std::vector<std::string>{"open"})) << "never configured";
 }
 
 TEST(DaqConfig, UnknownDeviceAndDriverAreErrorsNamingTheKnownOnes) {
