@@ -75,6 +75,7 @@ RunResult run_rig(RigSetup& setup, const ProgressFn& progress, const WarnFn& war
   result.events_jsonl = out / "events.jsonl";
 
   if (const auto opened = setup.backend->open(); !opened) {
+    setup.backend->close();  // what did open is safe; release it
     result.exit_code = kExitHal;
     result.error =
         "cannot open the " + std::string(setup.backend->name()) + " backend: " + opened.reason;
