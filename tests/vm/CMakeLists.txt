@@ -37,3 +37,14 @@ if(TARGET rig::hal_comedi AND EXISTS ${PROJECT_SOURCE_DIR}/hal/comedi/comedi_dev
   target_link_libraries(test_comedi_vm PRIVATE rig::hal_comedi GTest::gtest_main rig_warnings)
   rig_vm_test(comedi_backend comedi_backend.sh ARGS $<TARGET_FILE:test_comedi_vm>)
 endif()
+
+# rigd's real-clock loop on the daq backend against comedi_test (tests/vm/comedi_rig.yaml), judged
+# by check_comedi_loop.py in the guest.
+if(TARGET rigd AND TARGET test_comedi_vm)
+  rig_vm_test(rigd_comedi_loop rigd_comedi_loop.sh
+              ARGS $<TARGET_FILE:rigd> ${CMAKE_CURRENT_SOURCE_DIR}/comedi_rig.yaml
+                   ${CMAKE_CURRENT_SOURCE_DIR}/check_comedi_loop.py)
+  # Its 1 kHz average is judged against the wall clock: a host CPU shared with other tests would
+  # starve the emulated one.
+  set_tests_properties(vm.rigd_comedi_loop PROPERTIES RUN_SERIAL TRUE)
+endif()
