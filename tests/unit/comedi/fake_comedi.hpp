@@ -68,6 +68,8 @@ struct FakeBoard {
   bool fail_lists = false;
   std::size_t fail_from = 0;
   int fail_errno = EIO;
+  // Lists succeed without touching the board or the record (the benchmark's bare seam).
+  bool pass_through = false;
 
   std::string default_calibration_path = "/var/lib/comedi/calibrations/fake_driver_fake_board";
   bool calibration_parses = true;
@@ -236,6 +238,7 @@ class FakeComedi final : public ComediApi {
   }
 
   int execute(comedi_insnlist* list) noexcept {
+    if (b_.pass_through) return static_cast<int>(list->n_insns);
     b_.last.size = list->n_insns;
     for (unsigned k = 0; k < list->n_insns && k < b_.last.insns.size(); ++k) {
       const comedi_insn& in = list->insns[k];

@@ -1,7 +1,11 @@
 // open() error texts, describe(), and the YAML factory.
 #include <gtest/gtest.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
+#include <cstdio>
 #include <cstring>
+#include <fstream>
 
 #include "unit/comedi/device_fixture.hpp"
 
@@ -157,6 +161,39 @@ TEST(ComediFactory, CalibrationFileWithoutSoftcalIsAnError) {
       doc);
   ASSERT_EQ(doc.context->errors.size(), 1u);
   EXPECT_EQ(doc.context->errors[0].key, "calibration_file");
+}
+
+}  // namespace
+}  // namespace rig::comedi::testing
+
+// The same error paths through the real libcomedi (this host has no comedi module, so any
+// /dev/comediN is missing; the VM tests cover a real board).
+namespace rig::comedi::testing {
+namespace {
+
+std::string real_open_error(const std::string& file) {
+  ComediDevice device("io0", {file, {}, {}}, std::make_unique<LibComedi>());
+  const SetupResult r = device.open();
+  EXPECT_FALSE(r.ok) << file;
+  return r.reason;
+}
+
+TEST(LibComediOpen, MissingFileIsReportedAsNoSuchDeviceFile) {
+  EXPECT_THAT(real_open_error("/nonexistent/comedi0"),
+              HasSubstr("/nonexistent/comedi0: no such device file"));
+}
+
+TEST(LibComediOpen, NonComediFileIsReportedAsSuch) {
+  EXPECT_EQ(real_open_error("/dev/null"), "/dev/null: not a comedi device file");
+}
+
+TEST(LibComediOpen, UnreadableFileIsPermissionDenied) {
+  if (::geteuid() == 0) GTEST_SKIP() << "root opens any file";
+  const std::string path = ::testing::TempDir() + "rigd_comedi_no_access";
+  { std::ofstream(path) << ""; }
+  ::chmod(path.c_str(), 0);
+  EXPECT_THAT(real_open_error(path), HasSubstr(path + ": permission denied"));
+  std::remove(path.c_str());
 }
 
 }  // namespace
