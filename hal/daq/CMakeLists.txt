@@ -1,7 +1,6 @@
-#The data - acquisition backend : rig channels and station roles mapped onto the channels of
-#comedi - style devices(include / rig / hal / daq.hpp), with engineering scaling and safe outputs.
-file(GLOB sources CONFIGURE_DEPENDS ${
-  CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+# The data-acquisition backend: rig channels and station roles mapped onto the channels of
+# comedi-style devices (include/rig/hal/daq.hpp), with engineering scaling and safe outputs.
+file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 if(NOT sources)
   set(sources ${CMAKE_CURRENT_BINARY_DIR}/empty_daq.cpp)
   file(WRITE ${sources} "")
