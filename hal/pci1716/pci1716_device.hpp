@@ -13,10 +13,13 @@
 // from an empty FIFO and a multiplexer pointed at a known channel, so a channel's value can
 // never come from another channel or another cycle. The cost is paid in port accesses, per
 // converted channel: 1 trigger write + n status polls + 1 data read, plus the 4 us conversion
-// the polls wait out. Through sysfs each access is a pread/pwrite (~1 us syscall plus the
-// ~0.5-1 us non-posted PCI I/O cycle), so about 3 + 4 accesses ~ 6-10 us per channel, ~50-70
-// us for 7 channels; through ioperm ~1 us per access, ~5-7 us per channel
-// (bench_pci1716_io measures the software part of the path).
+// the polls wait out. Per cycle with 7 contiguous inputs, DI, DO and 2 outputs: 28 accesses
+// with one poll per conversion (bench_pci1716_io: ~0.1 us of driver software; a pread/pwrite
+// costs ~1.9 us on the development VM, so ~55 us of syscalls). Through sysfs each access adds
+// the ~0.5-1 us non-posted PCI I/O cycle and the polls cover the 4 us conversions (~2 polls
+// each): expect ~80-100 us per cycle, ~12 us per input channel; through ioperm ~1 us per
+// access, ~30-40 us per cycle. Either fits a 1 kHz cycle; sparse or differential plans use
+// one more access per channel (below).
 //
 // Scan sequencing (resolved once by configure()):
 // - single-ended channels: the multiplexer scans lowest..highest used channel and every
