@@ -51,7 +51,7 @@ SetupResult Pci1716Device::open() {
   if (opened_) return SetupResult::success();
   if (!port_) {
     if (auto found = discover(); !found) return found;
-  } else {
+  } else if (location_.empty()) {  // an injected port, opened for the first time
     if (!read_board_id(*port_, board_id_)) return port_failure("reading the board ID (BASE+20)");
     location_ = "injected port (board ID " + std::to_string(board_id_) + ")";
     if (settings_.board_id && *settings_.board_id != board_id_)
