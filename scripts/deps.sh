@@ -12,7 +12,7 @@ packages=(
   libsystemd-dev rt-tests
   clang libclang-rt-14-dev
   libcomedi-dev libcomedi0
-  qemu-system-x86 busybox-static cpio kmod iproute2 can-utils
+  qemu-system-x86 busybox-static cpio kmod iproute2 can-utils python3
 )
 
 missing=()

@@ -52,7 +52,8 @@ endif()
 if(TARGET rigd)
   file(GLOB shipped_configs CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/config/*.yaml
                                               ${PROJECT_SOURCE_DIR}/config/scenarios/*.yaml
-                                              ${PROJECT_SOURCE_DIR}/config/hardware/*.yaml)
+                                              ${PROJECT_SOURCE_DIR}/config/hardware/*.yaml
+                                              ${PROJECT_SOURCE_DIR}/tests/vm/*.yaml)
   add_test(NAME ShippedConfigs.AllValidate COMMAND rigd check-config ${shipped_configs})
 endif()
 

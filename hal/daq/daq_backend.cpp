@@ -109,7 +109,10 @@ SetupResult DaqBackend::open() {
       open_[d] = true;
       r = e.device->write_safe();
     }
-    if (!r) errors += (errors.empty() ? "" : "\n") + locate(e, r.reason);
+    if (!r) {
+      if (!errors.empty()) errors += '\n';
+      errors += locate(e, r.reason);
+    }
   }
   return errors.empty() ? SetupResult::success() : SetupResult::failure(errors);
 }

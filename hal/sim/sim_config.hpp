@@ -35,7 +35,6 @@ struct SimConfig {
   std::vector<Injection> faults;    // resolved (sim/injection.hpp)
 };
 
-
 // Defaults of a plant's sensors: 4-20 mA transmitters spanning 1.25 x the stall force, 1.2 x the
 // stroke, 1.25 x the relief pressure; 16-bit A/D on 0..10 V; no noise.
 std::array<SignalConfig, kSignalCount> default_signals(const PlantParams& p);

@@ -10,6 +10,7 @@
 
 #include "app/exit_codes.hpp"
 #include "app/rig_setup.hpp"
+#include "safety/quantity.hpp"
 #ifdef RIG_HAVE_HAL_DAQ
 #include "daq/daq_backend.hpp"
 #endif
@@ -136,7 +137,9 @@ void print_lines(daq::DaqBackend& b) {
       std::printf("  out %+.4f V\n", l.value);
     } else {
       std::printf("  counts %6u  %+.5f V  -> %.6g", l.counts, l.value, l.si.si);
-      if (l.si.fault != Fault::none) std::printf("  FAULT %d", static_cast<int>(l.si.fault));
+      if (l.si.fault != Fault::none) {
+        std::printf("  FAULT %s", std::string(safety::name(l.si.fault)).c_str());
+      }
       std::printf("\n");
     }
   }

@@ -47,4 +47,7 @@ if(TARGET rigd AND TARGET test_comedi_vm)
   # Its 1 kHz average is judged against the wall clock: a host CPU shared with other tests would
   # starve the emulated one.
   set_tests_properties(vm.rigd_comedi_loop PROPERTIES RUN_SERIAL TRUE)
+  # Commissioning on comedi_test: hwcheck's listing and AO -> AI loopback, safe-outputs.
+  rig_vm_test(rigd_hwcheck rigd_hwcheck.sh ARGS $<TARGET_FILE:rigd>
+                                                ${CMAKE_CURRENT_SOURCE_DIR}/comedi_rig.yaml)
 endif()
