@@ -177,6 +177,18 @@ DaqConfig read_daq_config(config::Reader& r, std::size_t channels, const DeviceD
     too_many(p.analog_outputs.size(), hal::daq::kMaxAnalogLines, "analog output");
     too_many(p.digital_inputs.size(), hal::daq::kMaxDigitalLines, "digital input");
     too_many(p.digital_outputs.size(), hal::daq::kMaxDigitalLines, "digital output");
+    // Two roles driving one output would fight over it every cycle (and its safe value).
+    const auto clash = [&](const auto& lines, const std::vector<std::string>& where) {
+      for (std::size_t i = 0; i < lines.size(); ++i) {
+        for (std::size_t j = 0; j < i; ++j) {
+          if (lines[i].channel == lines[j].channel && lines[i].subdevice == lines[j].subdevice) {
+            r.error("channels", where[i] + " drives the same output as " + where[j]);
+          }
+        }
+      }
+    };
+    clash(p.analog_outputs, d.where_analog_outputs);
+    clash(p.digital_outputs, d.where_digital_outputs);
   }
   r.done();
   return cfg;

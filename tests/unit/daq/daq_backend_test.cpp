@@ -7,6 +7,7 @@
 
 #include <cmath>
 
+#include "support/allocation_counter.hpp"
 #include "unit/daq/fake_device.hpp"
 
 namespace rig::daq {
@@ -245,6 +246,41 @@ channels:
   rig.backend->close();
   EXPECT_EQ(rig.second_board.calls.back(), "close");
   EXPECT_EQ(rig.board.calls, (std::vector<std::string>{"open"})) << "never configured";
+}
+
+TEST(DaqBackend, ReadAndWriteAllocateNothing) {
+  Rig rig(kRig);
+  ASSERT_TRUE(rig.backend->open());
+  Sample s;
+  CommandSet c;
+  long allocations = 0;
+  {
+    const rig::testing::CountAllocations counter;
+    for (int k = 0; k < 1000; ++k) {
+      rig.board.input_V[0] = loop_V(10.0 * k);
+      c.ch[0].valve_V = 0.001 * k;
+      c.station.watchdog_toggle = (k & 1) != 0;
+      (void)rig.backend->read(s);
+      (void)rig.backend->write(c);
+    }
+    allocations = counter.count();
+  }
+  EXPECT_EQ(rig.device->writes_, 1000);
+  EXPECT_EQ(allocations, 0);
+}
+
+TEST(DaqConfig, TwoRolesOnOneOutputAreAnError) {
+  Rig rig(R"(
+devices: [{name: io, driver: fake}]
+channels:
+  - valve: {device: io, channel: 1}
+station:
+  hydraulics_enable: {device: io, channel: 4}
+  watchdog: {device: io, channel: 4}
+)");
+  const auto text = joined(rig.errors);
+  EXPECT_NE(text.find("station.watchdog.channel drives the same output as"), std::string::npos)
+      << text;
 }
 
 TEST(DaqConfig, UnknownDeviceAndDriverAreErrorsNamingTheKnownOnes) {
