@@ -22,6 +22,15 @@ std::optional<std::size_t> find_device(config::Reader& r, const DaqConfig& cfg) 
   return std::nullopt;
 }
 
+// Appends a line to one of its device's plan lists, with the YAML place of its `channel` key.
+template <class Line>
+LineRef append(std::vector<Line>& lines, std::vector<std::string>& where, std::size_t device,
+               const Line& line, const config::Reader& r) {
+  lines.push_back(line);
+  where.push_back(r.locate_key("channel"));
+  return {device, lines.size() - 1};
+}
+
 int read_subdevice(config::Reader& r) {
   return static_cast<int>(r.integer("subdevice", -1, 255, -1));
 }
@@ -52,11 +61,8 @@ std::optional<LineRef> read_analog(config::Reader& r, DaqConfig& cfg, bool outpu
   line.safe_value = safe_value;
   if (!device) return std::nullopt;
   auto& d = cfg.devices[*device];
-  auto& lines = output ? d.plan.analog_outputs : d.plan.analog_inputs;
-  auto& where = output ? d.where_analog_outputs : d.where_analog_inputs;
-  lines.push_back(line);
-  where.push_back(r.locate_key("channel"));
-  return LineRef{*device, lines.size() - 1};
+  return output ? append(d.plan.analog_outputs, d.where_analog_outputs, *device, line, r)
+                : append(d.plan.analog_inputs, d.where_analog_inputs, *device, line, r);
 }
 
 std::optional<DigitalRole> read_digital(config::Reader& r, DaqConfig& cfg, bool output,
@@ -72,11 +78,10 @@ std::optional<DigitalRole> read_digital(config::Reader& r, DaqConfig& cfg, bool 
   r.done();
   if (!device) return std::nullopt;
   auto& d = cfg.devices[*device];
-  auto& lines = output ? d.plan.digital_outputs : d.plan.digital_inputs;
-  auto& where = output ? d.where_digital_outputs : d.where_digital_inputs;
-  lines.push_back(line);
-  where.push_back(r.locate_key("channel"));
-  return DigitalRole{{*device, lines.size() - 1}, active_high};
+  const LineRef ref =
+      output ? append(d.plan.digital_outputs, d.where_digital_outputs, *device, line, r)
+             : append(d.plan.digital_inputs, d.where_digital_inputs, *device, line, r);
+  return DigitalRole{ref, active_high};
 }
 
 void read_devices(config::Reader& r, DaqConfig& cfg, const DeviceDrivers& drivers) {
