@@ -10,4 +10,6 @@ scripts/format.sh --check
 # The seeded randomised fault runs (tests/integration/randomised_faults_test.cpp): thousands here.
 export RIG_RANDOM_FAULT_RUNS="${RIG_RANDOM_FAULT_RUNS:-2000}"
 ctest --test-dir build --output-on-failure -j "$(nproc)" "$@"
+# The VM tests (label vm) skip only where qemu or the kernel package cannot be had: say why.
+grep -h "^SKIP: " build/Testing/Temporary/LastTest.log 2>/dev/null | sort -u | sed 's/^/test.sh: /' || true
 scripts/fuzz.sh "${RIG_FUZZ_SECONDS:-60}"
