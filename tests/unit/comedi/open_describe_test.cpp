@@ -7,6 +7,7 @@
 #include <cstring>
 #include <fstream>
 
+#include "support/as_unprivileged.hpp"
 #include "unit/comedi/device_fixture.hpp"
 
 namespace rig::comedi::testing {
@@ -188,11 +189,12 @@ TEST(LibComediOpen, NonComediFileIsReportedAsSuch) {
 }
 
 TEST(LibComediOpen, UnreadableFileIsPermissionDenied) {
-  if (::geteuid() == 0) GTEST_SKIP() << "root opens any file";
   const std::string path = ::testing::TempDir() + "rigd_comedi_no_access";
   { std::ofstream(path) << ""; }
   ::chmod(path.c_str(), 0);
-  EXPECT_THAT(real_open_error(path), HasSubstr(path + ": permission denied"));
+  // As root (CI) the open runs in a child that dropped to nobody: root opens any file.
+  EXPECT_THAT(rig::testing::as_unprivileged([&] { return real_open_error(path); }),
+              HasSubstr(path + ": permission denied"));
   std::remove(path.c_str());
 }
 

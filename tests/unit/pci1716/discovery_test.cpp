@@ -11,6 +11,7 @@
 #include "fake_sysfs.hpp"
 #include "pci1716/sysfs_discovery.hpp"
 #include "pci1716/sysfs_port.hpp"
+#include "support/as_unprivileged.hpp"
 
 namespace rig::pci1716 {
 namespace {
@@ -329,13 +330,16 @@ TEST(SysfsPort, AccessErrorsExplainPermissionAndLockdown) {
 }
 
 TEST(SysfsPort, PermissionDeniedGivesTheFix) {
-  if (::geteuid() == 0) GTEST_SKIP() << "root opens any file";
   FakeSysfs sys;
   sys.add_card("0000:03:00.0");
   sys.add_register_file("0000:03:00.0", 0);
-  ::chmod((sys.dir("0000:03:00.0") / "resource2").c_str(), 0);
-  std::string error;
-  EXPECT_EQ(SysfsPort::open(sys.dir("0000:03:00.0") / "resource2", 32, error), nullptr);
+  const auto resource = sys.dir("0000:03:00.0") / "resource2";
+  ::chmod(resource.c_str(), 0);
+  // As root (CI) the open runs in a child that dropped to nobody: root opens any file.
+  const auto error = rig::testing::as_unprivileged([&] {
+    std::string e;
+    return SysfsPort::open(resource, 32, e) ? std::string("opened") : e;
+  });
   EXPECT_THAT(error, HasSubstr("run rigd as root"));
 }
 
