@@ -234,6 +234,29 @@ std::vector<LineReading> DaqBackend::probe() {
   return lines;
 }
 
+std::vector<DigitalReading> DaqBackend::probe_digital() const {
+  std::vector<DigitalReading> lines;
+  const auto add = [&](std::string role, const DigitalRole& r, bool output) {
+    DigitalReading d;
+    d.role = std::move(role);
+    d.device = r.ref.device;
+    d.output = output;
+    const auto& plan = config_.devices[r.ref.device].plan;
+    d.line = output ? plan.digital_outputs[r.ref.line] : plan.digital_inputs[r.ref.line];
+    d.level = bit(output ? out_[r.ref.device].digital : in_[r.ref.device].digital, r.ref.line);
+    d.active = d.level == r.active_high;
+    lines.push_back(d);
+  };
+  const auto& st = config_.station;
+  for (std::size_t i = 0; i < st.estop.size(); ++i) {
+    add("estop[" + std::to_string(i) + "]", st.estop[i], false);
+  }
+  if (st.hydraulics_enable) add("hydraulics_enable", *st.hydraulics_enable, true);
+  if (st.high_pressure) add("high_pressure", *st.high_pressure, true);
+  if (st.watchdog) add("watchdog", *st.watchdog, true);
+  return lines;
+}
+
 bool DaqBackend::write_analog(std::size_t device, std::size_t line, double volts) {
   auto frame = safe_out_[device];
   frame.value[line] = volts;

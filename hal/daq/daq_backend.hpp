@@ -37,6 +37,16 @@ struct LineReading {
   hal::Reading si;           // inputs: the scaled value and its fault
 };
 
+// One station role's digital line as hwcheck shows it.
+struct DigitalReading {
+  std::string role;  // "estop[0]", "hydraulics_enable", "high_pressure", "watchdog"
+  std::size_t device = 0;
+  bool output = false;
+  hal::daq::DigitalLine line;
+  bool level = false;   // inputs: as read; outputs: as last written
+  bool active = false;  // inputs: healthy; outputs: on
+};
+
 class DaqBackend final : public hal::Backend {
  public:
   explicit DaqBackend(DaqConfig config);
@@ -66,6 +76,8 @@ class DaqBackend final : public hal::Backend {
   // One read of every device; every configured analog line with its raw, calibrated and
   // scaled value.
   [[nodiscard]] std::vector<LineReading> probe();
+  // The station's digital roles as of the last probe() (inputs) and write (outputs).
+  [[nodiscard]] std::vector<DigitalReading> probe_digital() const;
   // Writes `volts` on analog output `line` of device `device` (every other output at its safe
   // value) without the loop. For the loopback test.
   [[nodiscard]] bool write_analog(std::size_t device, std::size_t line, double volts);

@@ -143,6 +143,12 @@ void print_lines(daq::DaqBackend& b) {
       std::printf("\n");
     }
   }
+  for (const auto& d : b.probe_digital()) {
+    std::printf("  %-22s %-8s ch %2u  %s %s (%s)\n", d.role.c_str(),
+                b.device(d.device).name.c_str(), d.line.channel, d.output ? "out" : "in ",
+                d.level ? "high" : "low",
+                d.output ? (d.active ? "on" : "off") : (d.active ? "healthy" : "OPEN"));
+  }
 }
 
 // "dev:ch" -> device index and channel.

@@ -141,6 +141,23 @@ TEST(DaqBackend, EstopChainIsClosedOnlyWhileEveryLineReadsHealthy) {
   EXPECT_FALSE(s.inputs.estop_closed);
 }
 
+TEST(DaqBackend, DigitalProbeShowsEachRolesLevelAndMeaning) {
+  Rig rig(kRig);
+  ASSERT_TRUE(rig.backend->open());
+  rig.board.digital_in = 0b11;  // estop[0] high = healthy, estop[1] high = open (healthy low)
+  (void)rig.backend->probe();
+  const auto d = rig.backend->probe_digital();
+  ASSERT_EQ(d.size(), 5u);
+  EXPECT_EQ(d[0].role, "estop[0]");
+  EXPECT_TRUE(d[0].level);
+  EXPECT_TRUE(d[0].active);
+  EXPECT_EQ(d[1].role, "estop[1]");
+  EXPECT_FALSE(d[1].active);
+  EXPECT_EQ(d[3].role, "high_pressure");
+  EXPECT_TRUE(d[3].level) << "active-low and off after open";
+  EXPECT_FALSE(d[3].active);
+}
+
 TEST(DaqBackend, FailedReadMarksTheDevicesSignalsStaleAndOpensTheChain) {
   Rig rig(kRig);
   ASSERT_TRUE(rig.backend->open());
