@@ -1,0 +1,10 @@
+# CANopen master for CiA 402 servo drives over SocketCAN (a raw CAN socket).
+file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+if(NOT sources)
+  set(sources ${CMAKE_CURRENT_BINARY_DIR}/empty_socketcan.cpp)
+  file(WRITE ${sources} "")
+endif()
+add_library(rig_hal_socketcan STATIC ${sources})
+add_library(rig::hal_socketcan ALIAS rig_hal_socketcan)
+target_include_directories(rig_hal_socketcan PUBLIC ${PROJECT_SOURCE_DIR}/hal)
+target_link_libraries(rig_hal_socketcan PUBLIC rig::core rig::hal_canopen PRIVATE rig_warnings)
