@@ -33,9 +33,10 @@
 # Reservoir / charge: a small pressurised tank at 3 bar abs. Check valves v1/v2: 0.2 bar
 #   cracking, 12 L/min per bar (2e-9 m^3/(s Pa)): the largest supplement flow, (A_H - A_R) v
 #   at 0.25 m/s = 9.2 L/min, then needs 0.77 bar, so a sucked chamber stays above 2 bar abs.
-#   pilot_ratio 3 makes them pilot-operated check valves: see CheckValveParams in
-#   hal/sim/eha_params.hpp for why (the paper's circuit cannot retract its single-rod cylinder
-#   below P_set otherwise); 2 bar pilot span from closed to fully open.
+#   shuttle: true adds the shuttle that discharges the low-pressure line into the reservoir;
+#   see CheckValveParams in hal/sim/eha_params.hpp for why (the paper's circuit cannot
+#   retract its single-rod cylinder below P_set otherwise, and pilot-operated checks
+#   oscillated at no load); closed centre, fully shifted at 0.5 bar difference.
 #
 # Mechanics: m = 50 kg (sec. IV-B). Friction not given: viscous 1500 N s/m (the hydraulic mode's
 #   damping ratio from it alone is 1500 / (2 sqrt(1.11e7 * 50)) = 0.03), seal Coulomb 200 N,
@@ -54,8 +55,8 @@ pump:
 check_valves:
   cracking_Pa: 2.0e4
   gain_m3_per_s_Pa: 2.0e-9
-  pilot_ratio: 3.0
-  pilot_span_Pa: 2.0e5
+  shuttle: true
+  shuttle_span_Pa: 5.0e4
 cylinder:
   area_a_m2: 1.9635e-3       # A_H, head
   area_b_m2: 1.3477e-3       # A_R, rod side

@@ -14,17 +14,15 @@ double pump_torque_Nm(const PumpParams& p, double ph_Pa, double pr_Pa) noexcept 
 }
 
 double check_valve_flow_m3ps(const CheckValveParams& v, double reservoir_Pa, double p_line_Pa,
-                             double p_pilot_Pa) noexcept {
+                             double p_other_Pa) noexcept {
   const double dp = reservoir_Pa - p_line_Pa;
   const double forward = std::max(dp - v.cracking_Pa, 0.0);
   double piloted = 0.0;
-  if (v.pilot_ratio > 0.0) {
-    const double lift =
-        p_pilot_Pa - reservoir_Pa - (p_line_Pa - reservoir_Pa + v.cracking_Pa) / v.pilot_ratio;
-    piloted = std::clamp(lift / v.pilot_span_Pa, 0.0, 1.0) * dp;
+  if (v.shuttle) {
+    piloted = std::clamp((p_other_Pa - p_line_Pa) / v.shuttle_span_Pa, 0.0, 1.0) * dp;
   }
   // Both terms vanish at dp = 0, so the max is continuous; a line above the reservoir only
-  // discharges when piloted (forward is 0, piloted < 0).
+  // discharges through the shuttle (forward is 0, piloted < 0).
   return v.gain_m3_per_s_Pa * (dp >= 0.0 ? std::max(forward, piloted) : piloted);
 }
 

@@ -20,7 +20,7 @@ namespace rig::sim {
 
 struct EhaFlows {
   double pump_m3ps = 0.0;      // eq. (4), into H, out of R
-  double v1_m3ps = 0.0;        // reservoir -> H (negative: H discharging through a piloted v1)
+  double v1_m3ps = 0.0;        // reservoir -> H (negative: H discharging through the shuttle)
   double v2_m3ps = 0.0;        // reservoir -> R
   double v3_m3ps = 0.0;        // relief H -> reservoir, >= 0
   double v4_m3ps = 0.0;        // relief R -> reservoir, >= 0
@@ -32,10 +32,11 @@ double pump_flow_m3ps(const PumpParams& p, double omega_radps, double ph_Pa, dou
 // Torque the pressure difference puts on the pump shaft, opposing omega > 0: D (P_H - P_R)
 // (ideal hydro-mechanical conversion; the drive's viscous term carries the losses).
 double pump_torque_Nm(const PumpParams& p, double ph_Pa, double pr_Pa) noexcept;
-// Flow from the reservoir into a line at p_line through its (piloted) check valve, see
+// Flow from the reservoir into a line at p_line through its check valve (and shuttle, with
+// the other line at p_other), see
 // CheckValveParams.
 double check_valve_flow_m3ps(const CheckValveParams& v, double reservoir_Pa, double p_line_Pa,
-                             double p_pilot_Pa) noexcept;
+                             double p_other_Pa) noexcept;
 // Relief flow out of a chamber at p: linear above cracking (the law cylinder.cpp applies).
 double relief_flow_m3ps(const ReliefParams& r, double p_Pa) noexcept;
 

@@ -32,7 +32,7 @@ double suggested_step_s(const EhaParams& p) noexcept {
   const auto& cv = p.check_valves;
   const double omega_stop = std::sqrt(m.end_stop_N_per_m / m.mass_kg);
   const double omega = std::max(natural_frequency_radps(p), omega_stop);
-  // A fully piloted valve conducts K both ways, on top of nothing else: K bounds both paths.
+  // An open shuttle path conducts K instead of the check valve, never on top of it.
   const double relief =
       c.relief.override_Pa > 0.0 ? c.relief.full_flow_m3ps / c.relief.override_Pa : 0.0;
   const double conductance =
@@ -65,8 +65,8 @@ EhaParams read_eha(config::Reader& r) {
     auto& v = p.check_valves;
     v.cracking_Pa = cv.number("cracking_Pa", Range::non_negative(), v.cracking_Pa);
     v.gain_m3_per_s_Pa = cv.number("gain_m3_per_s_Pa", Range::non_negative());
-    v.pilot_ratio = cv.number("pilot_ratio", Range::non_negative(), 0.0);
-    v.pilot_span_Pa = cv.number("pilot_span_Pa", Range::positive(), v.pilot_span_Pa);
+    v.shuttle = cv.boolean("shuttle", false);
+    v.shuttle_span_Pa = cv.number("shuttle_span_Pa", Range::positive(), v.shuttle_span_Pa);
     cv.done();
   }
   {

@@ -23,20 +23,26 @@ struct PumpParams {
 // v1 (H line) and v2 (R line), both from the reservoir at EhaParams::reservoir_Pa.
 // Forward (supplement) flow once the reservoir exceeds the line by the cracking pressure:
 //   Q = K max(P_res - P - P_crack, 0).
-// Optionally pilot-operated (pilot_ratio > 0): the opposite line's pressure lifts the poppet,
-// opening it both ways (the line then also discharges into the reservoir), with opening
-//   o = clamp((P_pilot - P_res - (P - P_res + P_crack) / pilot_ratio) / pilot_span, 0, 1),
-//   Q = K o (P_res - P)  (or the forward flow, whichever is larger).
+// Optionally with a shuttle (shuttle = true): a spool piloted by both lines connects the
+// lower-pressure line to the reservoir both ways, opening
+//   o = clamp((P_other - P) / shuttle_span, 0, 1),   Q = K o (P_res - P)
+// (or the forward flow, whichever is larger): closed centre (both shut at equal pressures),
+// the lower line fully open once the other exceeds it by shuttle_span.
 // Paper 002 draws plain check valves; its asymmetric cylinder, though, sends (A_H - A_R) |v|
 // more oil out of H on retraction than the pump takes, which with plain check valves only the
-// relief v3 can pass (retraction at P_set). A real single-rod pump circuit discharges it
-// through a pilot-operated check valve, so the rig file uses one; pilot_ratio 0 = the paper's
-// plain check valves.
+// relief v3 can pass (retraction at P_set). Real single-rod pump circuits discharge it through
+// a shuttle or pilot-operated check valves. Pilot-operated checks (each opened by the other
+// line, ratio 3) were tried first: at no load they fell into the circuit's known relaxation
+// oscillation (v1 closes, the trapped H pressure pilots v2 open, which keeps v1 shut; ~8 Hz,
+// +/-0.1 m/s around a 0.12 m/s retraction), so the rig file uses the shuttle, whose two paths
+// are complementary. An open-centre shuttle with a 2 bar span oscillated too (at no load both
+// lines sit within 1 bar and half the pump flow leaked to the reservoir); closed-centre with
+// 0.5 bar runs smoothly. shuttle = false gives the paper's plain check valves.
 struct CheckValveParams {
   double cracking_Pa = 2.0e4;
   double gain_m3_per_s_Pa = 0.0;
-  double pilot_ratio = 0.0;
-  double pilot_span_Pa = 2.0e5;
+  bool shuttle = false;
+  double shuttle_span_Pa = 5.0e4;
 };
 
 struct EhaParams {
@@ -53,7 +59,7 @@ struct EhaParams {
 };
 
 // Reads an EHA plant map: reservoir_Pa, pump {displacement_m3_per_rad, leakage_m3_per_s_Pa},
-// check_valves {cracking_Pa, gain_m3_per_s_Pa, pilot_ratio, pilot_span_Pa}, cylinder {as
+// check_valves {cracking_Pa, gain_m3_per_s_Pa, shuttle, shuttle_span_Pa}, cylinder {as
 // read_cylinder; relief required}, mechanics {mass_kg, friction, end_stop}, drive {as
 // read_servo_drive}. Fills the derived end-stop defaults and calls r.done().
 EhaParams read_eha(config::Reader& r);
@@ -63,7 +69,7 @@ EhaParams read_eha(config::Reader& r);
 double natural_frequency_radps(const EhaParams& p) noexcept;
 // Largest fixed RK4 step that resolves the fastest modes (0.05 rad per step on the fastest
 // oscillatory one: hydraulic, end stop, speed loop; 0.5 on the fastest real one: leakage,
-// check, pilot and relief conductances into the smallest chamber over the stroke, friction
+// check, shuttle and relief conductances into the smallest chamber over the stroke, friction
 // smoothing, speed-loop proportional gain).
 double suggested_step_s(const EhaParams& p) noexcept;
 
