@@ -146,6 +146,19 @@ struct CommandSet {
 
 enum class ControlledVariable : std::uint8_t { force, position };
 
+// What a channel's command drives: a servovalve (ChannelCommand::valve_V, volts at the D/A) or a
+// servo-pump drive (ChannelCommand::drive_speed_radps, the motor speed of a pump-controlled
+// EHA, paper 002). Set per channel in YAML (`actuator: valve | drive`).
+enum class Actuator : std::uint8_t { valve, drive };
+
+// The command field an actuator reads.
+[[nodiscard]] inline double& command_of(ChannelCommand& u, Actuator a) noexcept {
+  return a == Actuator::valve ? u.valve_V : u.drive_speed_radps;
+}
+[[nodiscard]] inline double command_of(const ChannelCommand& u, Actuator a) noexcept {
+  return a == Actuator::valve ? u.valve_V : u.drive_speed_radps;
+}
+
 // The measured value of a channel's controlled variable, and the signal that carries it.
 [[nodiscard]] inline Signal controlled_signal(ControlledVariable v) noexcept {
   return v == ControlledVariable::force ? Signal::force : Signal::position;

@@ -9,6 +9,9 @@
 #ifdef RIG_HAVE_HAL_COMEDI
 #include "comedi/comedi_device.hpp"
 #endif
+#ifdef RIG_HAVE_HAL_SOCKETCAN
+#include "socketcan/socketcan_backend.hpp"
+#endif
 #ifdef RIG_HAVE_HAL_PCI1716
 #include "pci1716/pci1716_device.hpp"
 #endif
@@ -36,6 +39,9 @@ std::vector<std::string> backend_names() {
 #ifdef RIG_HAVE_HAL_DAQ
   names.emplace_back("daq");
 #endif
+#ifdef RIG_HAVE_HAL_SOCKETCAN
+  names.emplace_back("socketcan");
+#endif
   return names;
 }
 
@@ -47,6 +53,12 @@ std::unique_ptr<hal::Backend> make_backend(config::Reader& hal, std::size_t chan
   if (name == "sim") {
     auto sim = hal.child("sim");
     backend = sim::make_backend(sim, channels, period_s);
+  }
+#endif
+#ifdef RIG_HAVE_HAL_SOCKETCAN
+  if (name == "socketcan") {
+    auto can = hal.child("socketcan");
+    backend = socketcan::make_backend(can, channels, period_s);
   }
 #endif
 #ifdef RIG_HAVE_HAL_DAQ

@@ -20,7 +20,14 @@ rt::Channel read_channel(config::Reader& r, std::size_t index, const rt::LoopCon
       "controlled",
       {{"force", ControlledVariable::force}, {"position", ControlledVariable::position}},
       ControlledVariable::force);
-  c.valve_limit_V = r.number("valve_limit_V", Range::open_closed(0.0, 10.0), 10.0);
+  c.actuator = r.choice<Actuator>(
+      "actuator", {{"valve", Actuator::valve}, {"drive", Actuator::drive}}, Actuator::valve);
+  if (c.actuator == Actuator::valve) {
+    c.valve_limit_V = r.number("valve_limit_V", Range::open_closed(0.0, 10.0), 10.0);
+  } else {
+    // A pump drive has no default speed: the motor's rating is the rig's, not rigd's.
+    c.drive_speed_limit_radps = r.number("drive_speed_limit_radps", Range::positive());
+  }
   if (auto f = r.optional_child("velocity_filter")) {
     c.velocity_filter = estimate::read_filter_config(*f);
     // The filter is discretised at the loop period; above Nyquist it has no meaning.
@@ -36,7 +43,8 @@ rt::Channel read_channel(config::Reader& r, std::size_t index, const rt::LoopCon
   }
   if (auto far = r.optional_child("far_end")) c.far_end = reference::make(*far);
   {
-    const control::ChannelContext context{c.controlled, loop.period_s, c.valve_limit_V};
+    const control::ChannelContext context{c.controlled, loop.period_s, c.valve_limit_V, c.actuator,
+                                          c.drive_speed_limit_radps};
     auto ctl = r.child("controller");
     c.controller = control::make(ctl, context);
   }

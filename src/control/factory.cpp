@@ -20,22 +20,32 @@ namespace {
 
 using Builder = std::unique_ptr<Controller> (*)(config::Reader&, const ChannelContext&);
 
+// Which actuators a law can command: the model-based force laws invert a servovalve's flow
+// equation, so they only make sense on a valve channel; pid and open_loop command either.
+enum class Drives : unsigned char { valve = 1, drive = 2, both = 3 };
+
 struct Entry {
   std::string_view type;
   Builder build;
+  Drives drives;
 };
 
 constexpr std::array kRegistry{
-    Entry{"pid", &make_pid},
-    Entry{"open_loop", &make_open_loop},
-    Entry{"nlc", &make_nlc},
-    Entry{"lsfi", &make_lsfi},
-    Entry{"tvcrc", &make_tvcrc},
-    Entry{"aprise", &make_aprise},
-    Entry{"arc", &make_arc},
-    Entry{"flc", &make_flc},
-    Entry{"adaptive_nn", &make_adaptive_nn},
+    Entry{"pid", &make_pid, Drives::both},
+    Entry{"open_loop", &make_open_loop, Drives::both},
+    Entry{"nlc", &make_nlc, Drives::valve},
+    Entry{"lsfi", &make_lsfi, Drives::valve},
+    Entry{"tvcrc", &make_tvcrc, Drives::valve},
+    Entry{"aprise", &make_aprise, Drives::valve},
+    Entry{"arc", &make_arc, Drives::valve},
+    Entry{"flc", &make_flc, Drives::valve},
+    Entry{"adaptive_nn", &make_adaptive_nn, Drives::valve},
 };
+
+bool can_drive(Drives d, Actuator a) {
+  const auto bit = a == Actuator::valve ? Drives::valve : Drives::drive;
+  return (static_cast<unsigned>(d) & static_cast<unsigned>(bit)) != 0;
+}
 
 std::string expected_types() {
   std::string s = "expected one of {";
@@ -54,6 +64,14 @@ std::unique_ptr<Controller> make(config::Reader& r, const ChannelContext& channe
   if (r.context()->errors.size() != errors_before) return nullptr;
   for (const auto& entry : kRegistry) {
     if (entry.type != type) continue;
+    if (!can_drive(entry.drives, channel.actuator)) {
+      r.error("type", "'" + type + "' commands a " +
+                          (channel.actuator == Actuator::valve ? "servo-pump drive"
+                                                               : "servovalve") +
+                          ", but this channel's actuator is a " +
+                          (channel.actuator == Actuator::valve ? "valve" : "drive"));
+      return nullptr;
+    }
     auto controller = entry.build(r, channel);
     // A controller built from invalid gains is never handed out, even though the builder
     // returned one (readers carry on after an error to report every problem at once).

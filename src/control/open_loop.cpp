@@ -9,8 +9,8 @@
 
 namespace rig::control {
 
-OpenLoop::OpenLoop(std::unique_ptr<Trajectory> waveform, double output_limit_V)
-    : waveform_(std::move(waveform)), output_limit_V_(output_limit_V) {}
+OpenLoop::OpenLoop(std::unique_ptr<Trajectory> waveform, double output_limit_V, Actuator actuator)
+    : waveform_(std::move(waveform)), output_limit_V_(output_limit_V), actuator_(actuator) {}
 
 void OpenLoop::reset(const ChannelSample& y) noexcept {
   (void)y;
@@ -26,7 +26,7 @@ StepStatus OpenLoop::step(const StepInput& in, ChannelCommand& out) noexcept {
   t_arm_s_ = t_arm;
   armed_ = true;
   waveform_V_ = u;
-  out.valve_V = saturate(u, output_limit_V_);
+  command_of(out, actuator_) = saturate(u, output_limit_V_);
   return StepStatus::ok;
 }
 
@@ -44,7 +44,7 @@ std::unique_ptr<Controller> make_open_loop(config::Reader& r, const ChannelConte
   config::Reader waveform = r.child("waveform");
   auto trajectory = reference::make(waveform);
   r.done();
-  return std::make_unique<OpenLoop>(std::move(trajectory), limit);
+  return std::make_unique<OpenLoop>(std::move(trajectory), limit, channel.actuator);
 }
 
 }  // namespace rig::control

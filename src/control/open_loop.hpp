@@ -26,7 +26,8 @@ namespace rig::control {
 
 class OpenLoop final : public Controller {
  public:
-  OpenLoop(std::unique_ptr<Trajectory> waveform, double output_limit_V);
+  OpenLoop(std::unique_ptr<Trajectory> waveform, double output_limit_V,
+           Actuator actuator = Actuator::valve);
 
   [[nodiscard]] std::string_view type() const noexcept override { return "open_loop"; }
   void reset(const ChannelSample& y) noexcept override;
@@ -37,7 +38,8 @@ class OpenLoop final : public Controller {
 
  private:
   std::unique_ptr<Trajectory> waveform_;
-  double output_limit_V_;
+  double output_limit_V_;  // in the actuator's unit
+  Actuator actuator_;
   double t_arm_s_ = 0.0;
   bool armed_ = false;  // t_arm_s_ holds the time of the first step since reset
   double waveform_V_ = 0.0;

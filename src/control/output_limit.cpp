@@ -4,13 +4,21 @@
 
 namespace rig::control {
 
+std::string command_key(std::string_view stem, const ChannelContext& channel) {
+  return std::string(stem) + (channel.actuator == Actuator::valve ? "_V" : "_radps");
+}
+
 double read_output_limit(config::Reader& r, const ChannelContext& channel) {
-  const double limit = r.number("output_limit_V", config::Range::positive(), channel.valve_limit_V);
-  if (limit > channel.valve_limit_V) {
+  const std::string key = command_key("output_limit", channel);
+  const double max = channel.command_limit();
+  const double limit = r.number(key, config::Range::positive(), max);
+  if (limit > max) {
     std::ostringstream s;
-    s << "must not exceed the channel's valve limit of " << channel.valve_limit_V << " V";
-    r.error("output_limit_V", s.str());
-    return channel.valve_limit_V;
+    s << "must not exceed the channel's "
+      << (channel.actuator == Actuator::valve ? "valve limit of " : "drive speed limit of ") << max
+      << (channel.actuator == Actuator::valve ? " V" : " rad/s");
+    r.error(key, s.str());
+    return max;
   }
   return limit;
 }

@@ -19,7 +19,8 @@ PidGains read_pid_gains(config::Reader& r, const ChannelContext& channel) {
   g.anti_windup_gain = r.number("anti_windup_gain", Range::closed(0.0, 1.0 / channel.period_s),
                                 1.0 / channel.period_s);
   g.output_limit_V = read_output_limit(r, channel);
-  g.integrator_limit_V = r.number("integrator_limit_V", Range::positive(), g.output_limit_V);
+  g.integrator_limit_V =
+      r.number(command_key("integrator_limit", channel), Range::positive(), g.output_limit_V);
   // Feed-forward signs depend on the rig's axis conventions (see pid.hpp), so either is allowed.
   g.kff = r.number("kff", Range::any(), 0.0);
   g.velocity_ff = r.number("velocity_ff", Range::any(), 0.0);
@@ -30,9 +31,10 @@ PidGains read_pid_gains(config::Reader& r, const ChannelContext& channel) {
   return g;
 }
 
-Pid::Pid(const PidGains& gains, ControlledVariable controlled)
+Pid::Pid(const PidGains& gains, ControlledVariable controlled, Actuator actuator)
     : g_(gains),
       controlled_(controlled),
+      actuator_(actuator),
       derivative_(gains.derivative_filter_Hz),
       delta_p_highpass_(gains.delta_p_highpass_Hz) {}
 
@@ -99,7 +101,7 @@ StepStatus Pid::step(const StepInput& in, ChannelCommand& out) noexcept {
   derivative_.commit(v, rate);
   if (uses_pressure) delta_p_highpass_.commit(p_load, p_filtered);
   internals_ = {p_V, i_V, d_V, ff_V, dp_V, unsaturated_V};
-  out.valve_V = valve_V;
+  command_of(out, actuator_) = valve_V;
   return StepStatus::ok;
 }
 
@@ -114,7 +116,7 @@ void Pid::internals(std::span<double> out) const noexcept {
 }
 
 std::unique_ptr<Controller> make_pid(config::Reader& r, const ChannelContext& channel) {
-  return std::make_unique<Pid>(read_pid_gains(r, channel), channel.controlled);
+  return std::make_unique<Pid>(read_pid_gains(r, channel), channel.controlled, channel.actuator);
 }
 
 }  // namespace rig::control

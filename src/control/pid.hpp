@@ -126,7 +126,9 @@ PidGains read_pid_gains(config::Reader& r, const ChannelContext& channel);
 
 class Pid final : public Controller {
  public:
-  Pid(const PidGains& gains, ControlledVariable controlled);
+  // The command goes to the actuator's field (valve_V or drive_speed_radps; the gains and limits
+  // are then in volts or rad/s per unit of the controlled variable).
+  Pid(const PidGains& gains, ControlledVariable controlled, Actuator actuator = Actuator::valve);
 
   [[nodiscard]] std::string_view type() const noexcept override { return "pid"; }
   void reset(const ChannelSample& y) noexcept override;
@@ -147,6 +149,7 @@ class Pid final : public Controller {
 
   PidGains g_;
   ControlledVariable controlled_;
+  Actuator actuator_;
   FilteredDerivative derivative_;
   Highpass delta_p_highpass_;
   double integrator_V_ = 0.0;

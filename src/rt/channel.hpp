@@ -22,6 +22,8 @@ struct Channel {
   estimate::FilterConfig velocity_filter;
   safety::ChannelSafety safety;  // limit detectors, validity checks, the controller's feedbacks
   double valve_limit_V = 10.0;   // saturation always applied to the valve command
+  Actuator actuator = Actuator::valve;
+  double drive_speed_limit_radps = 0.0;  // saturation always applied to a drive's speed command
   // Where a stop ramps the reference to, in the controlled variable's unit, and how fast
   // (unit/s; infinity = over run.fade_s).
   double stop_target = 0.0;

@@ -118,8 +118,15 @@ void Cycle::compute_commands() noexcept {
       supervisor_.trip({FaultCode::non_finite_command, ch, stamp_.t_s, u.valve_V, 0.0}, stamp_);
     }
     keep(supervisor_.check_command(i, u, stamp_));
-    // Shaping: the valve saturation is always applied, whatever the controller asked for.
-    u.valve_V = std::clamp(u.valve_V, -c.valve_limit_V, c.valve_limit_V);
+    // Shaping: the actuator's saturation is always applied, whatever the controller asked for;
+    // the other actuator's command stays 0.
+    u.valve_V = c.actuator == Actuator::valve
+                    ? std::clamp(u.valve_V, -c.valve_limit_V, c.valve_limit_V)
+                    : 0.0;
+    u.drive_speed_radps =
+        c.actuator == Actuator::drive
+            ? std::clamp(u.drive_speed_radps, -c.drive_speed_limit_radps, c.drive_speed_limit_radps)
+            : 0.0;
   }
   apply_action(worst);
 }
