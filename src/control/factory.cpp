@@ -6,9 +6,11 @@
 #include <array>
 #include <string_view>
 
+#include "control/adaptive_backstepping.hpp"
 #include "control/adaptive_nn.hpp"
 #include "control/aprise.hpp"
 #include "control/arc.hpp"
+#include "control/fuzzy_pid.hpp"
 #include "control/lsfi.hpp"
 #include "control/nlc.hpp"
 #include "control/open_loop.hpp"
@@ -40,6 +42,8 @@ constexpr std::array kRegistry{
     Entry{"arc", &make_arc, Drives::valve},
     Entry{"flc", &make_flc, Drives::valve},
     Entry{"adaptive_nn", &make_adaptive_nn, Drives::valve},
+    Entry{"adaptive_backstepping", &make_adaptive_backstepping, Drives::drive},
+    Entry{"fuzzy_pid", &make_fuzzy_pid, Drives::both},
 };
 
 bool can_drive(Drives d, Actuator a) {
