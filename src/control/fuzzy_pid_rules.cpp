@@ -47,8 +47,10 @@ double infer(const Table& table, double e_scaled, double ec_scaled) noexcept {
     for (std::size_t k = 0; k < kLabels; ++k) {
       if (level[k] > 0.0) mu = std::max(mu, std::min(level[k], triangle(centre(k), u)));
     }
-    num += mu * u;
-    den += mu;
+    // Trapezoidal weights: exact for the piecewise-linear aggregate between grid points.
+    const double weight = (n == 0 || n + 1 == kGridPoints) ? 0.5 : 1.0;
+    num += weight * mu * u;
+    den += weight * mu;
   }
   // A partition of unity makes some rule fire with strength >= 1/4 everywhere, so den > 0.
   return den > 0.0 ? num / den : 0.0;
