@@ -25,12 +25,19 @@ app::RigSetup real_time_job(const char* name) {
 TEST(Signals, FirstStopsTheTestOrderlyAndEndsInSafeWithExitZero) {
   app::RigSetup setup = real_time_job("rigd_signal_finish");
   ASSERT_TRUE(setup.ok());
-  std::thread operator_([] {
-    std::this_thread::sleep_for(std::chrono::milliseconds(1000));  // ~0.6 s into the test
-    app::request_finish();
-  });
-  const auto r = app::run_rig(setup);
-  operator_.join();
+  // The operator stops the test 0.6 s after it started, in test time: a wall-clock delay would
+  // race the set-up on a loaded machine and could land before the start (a depressurise then,
+  // not a stop).
+  bool requested = false;
+  const double stop_at_s = setup.plan.low_s + setup.plan.high_s + 0.6;  // loop time
+  const app::ProgressFn operator_ = [&](double t, double) {
+    if (!requested && t >= stop_at_s) {
+      requested = true;
+      app::request_finish();
+    }
+  };
+  const auto r = app::run_rig(setup, operator_);
+  EXPECT_TRUE(requested);
   EXPECT_EQ(r.exit_code, 0) << r.error;
   EXPECT_EQ(r.trip.code, safety::FaultCode::none);
   EXPECT_EQ(r.final_state, safety::StationState::safe);
