@@ -100,7 +100,7 @@ struct Cia402DriveConfig {
   std::uint16_t heartbeat_ms = 0;                 // 0x1017 default (the master configures it)
   std::uint32_t sync_loss_periods = 3;            // 0x2102: N x 0x1006 without SYNC -> fault
   double sdo_timeout_s = 1.0;
-  double standstill_radps = 0.5;  // quick stop / fault reaction done below this speed
+  double standstill_radps = 0.05;  // quick stop / fault reaction done below this speed
 };
 
 // EMCY error codes the drive produces (CiA 301 table 21, CiA 402 annex).
