@@ -1,9 +1,10 @@
 #pragma once
 // The simulated rig as a rig::hal::Backend: per channel a nonlinear valve-controlled plant
-// (sim/plant.hpp), its sensors through transmitters and A/D counts (sim/signal_chain.hpp) and
-// the valve command through the D/A's counts; for the station an HPU (sim/hpu.hpp), an
-// optional watchdog relay (sim/watchdog_relay.hpp), the e-stop chain and typed fault
-// injections (sim/injection.hpp).
+// (sim/plant.hpp) or a pump-controlled EHA (sim/eha_plant.hpp, `kind: eha`; its command is
+// ChannelCommand::drive_speed_radps), its sensors through transmitters and A/D counts
+// (sim/signal_chain.hpp) and the valve command through the D/A's counts; for the station an HPU
+// (sim/hpu.hpp), an optional watchdog relay (sim/watchdog_relay.hpp), the e-stop chain and typed
+// fault injections (sim/injection.hpp).
 //
 // Timing: read(sample) integrates every plant from the previous read to sample.t_s with the
 // last written command held (zero-order hold), so the loop decides the pace: real time or
@@ -13,7 +14,13 @@
 // signal handler, at any time: the outputs it drives are registers -- each channel's D/A
 // counts, the hydraulics command, a far-end hold request -- held in lock-free atomics that
 // write() and safe() store and read() loads at the start of its integration. Nothing else is
-// shared, so there is no lock and no data race.
+// shared, so there is no lock and no data race. An EHA's drive speed command is such a register
+// too (safe() stores 0: the drive's quick stop to standstill).
+//
+// Coupled channels (`far_end: {channel: k}` on a valve channel, k an EHA): the load channel's
+// specimen far end is the EHA's rod and its specimen force the EHA's load, both plants
+// advanced on common substeps (sim/eha_coupling.hpp); the load channel's commanded far end
+// and the far-end hold of safe() do not apply to it.
 
 #include <array>
 #include <atomic>
@@ -25,6 +32,8 @@
 
 #include "rig/config.hpp"
 #include "rig/hal/backend.hpp"
+#include "sim/eha_coupling.hpp"
+#include "sim/eha_plant.hpp"
 #include "sim/fault_injector.hpp"
 #include "sim/hpu.hpp"
 #include "sim/injection.hpp"
@@ -51,8 +60,9 @@ class SimBackend final : public hal::Backend {
   // unknown hydraulics value (taken as off). While a hal_write_error injection is active it
   // applies nothing and returns error.
   [[nodiscard]] StepStatus write(const CommandSet& command) noexcept override;
-  // Any thread, async-signal-safe. Valve null code on every D/A, hydraulics off, far ends hold
-  // where they are from the next read; the watchdog output is left as last written (held).
+  // Any thread, async-signal-safe. Valve null code on every D/A, drive speed commands 0,
+  // hydraulics off, far ends hold where they are from the next read; the watchdog output is
+  // left as last written (held).
   void safe() noexcept override;
   [[nodiscard]] std::string_view name() const noexcept override { return "sim"; }
 
@@ -67,8 +77,13 @@ class SimBackend final : public hal::Backend {
   // (Plant::set_disturbance*), the sensors, the HPU. Not thread-safe against read()/write(),
   // except valve_counts/valve_V/hydraulics_command, which load the output registers.
   [[nodiscard]] std::size_t channels() const noexcept { return channels_.size(); }
-  [[nodiscard]] Plant& plant(std::size_t i) noexcept { return channels_[i].plant; }
-  [[nodiscard]] const Plant& plant(std::size_t i) const noexcept { return channels_[i].plant; }
+  [[nodiscard]] ChannelKind kind(std::size_t i) const noexcept { return channels_[i].kind; }
+  // Precondition: kind(i) == ChannelKind::valve.
+  [[nodiscard]] Plant& plant(std::size_t i) noexcept { return *channels_[i].plant; }
+  [[nodiscard]] const Plant& plant(std::size_t i) const noexcept { return *channels_[i].plant; }
+  // Precondition: kind(i) == ChannelKind::eha.
+  [[nodiscard]] EhaPlant& eha(std::size_t i) noexcept { return *channels_[i].eha; }
+  [[nodiscard]] const EhaPlant& eha(std::size_t i) const noexcept { return *channels_[i].eha; }
   [[nodiscard]] double step_s(std::size_t i) const noexcept { return channels_[i].step_s; }
   [[nodiscard]] const MeasuredSignal& signal(std::size_t i, Signal s) const noexcept {
     return channels_[i].signals[static_cast<std::size_t>(s)];
@@ -78,6 +93,10 @@ class SimBackend final : public hal::Backend {
     return dac_counts_[i].load(std::memory_order_acquire);
   }
   [[nodiscard]] double valve_V(std::size_t i) const noexcept;
+  // An EHA channel's drive speed command register, rad/s (0 on a valve channel).
+  [[nodiscard]] double drive_speed_command_radps(std::size_t i) const noexcept {
+    return drive_speed_[i].load(std::memory_order_acquire);
+  }
   // The largest |true specimen force| any read() has seen, N (the fault matrix's "peak beyond
   // the limit" is judged on the truth, not on a measurement the fault may corrupt). Read it
   // after the RT thread has stopped.
@@ -96,18 +115,28 @@ class SimBackend final : public hal::Backend {
  private:
   std::array<double, kMaxChannels> peak_force_N_{};
   struct Channel {
-    Plant plant;
+    ChannelKind kind = ChannelKind::valve;
+    std::unique_ptr<Plant> plant;         // kind valve
+    std::unique_ptr<EhaPlant> eha;        // kind eha
     std::vector<MeasuredSignal> signals;  // kSignalCount entries, in Signal order
     hal::Converter dac;
     double step_s = 0.0;
     Hpu hpu;
+    SpecimenCoupling* coupling = nullptr;  // set on both channels of a coupled pair
+    bool steps_pair = false;               // this channel's read advances the pair
   };
+  void apply_registers(std::size_t i, bool hold, double t0, double t, bool time_ok,
+                       Hydraulics hydraulics) noexcept;
+  [[nodiscard]] bool advance(std::size_t i, double t) noexcept;
+  void measure(std::size_t i, ChannelSample& y) noexcept;
 
   std::vector<Channel> channels_;
+  std::vector<std::unique_ptr<SpecimenCoupling>> couplings_;
   std::size_t live_ = 0;  // min(channels, kMaxChannels); fixed after construction
   // Output registers (see the class comment).
   std::array<std::atomic<std::uint32_t>, kMaxChannels> dac_counts_{};
   std::array<std::uint32_t, kMaxChannels> null_counts_{};
+  std::array<std::atomic<double>, kMaxChannels> drive_speed_{};
   std::atomic<Hydraulics> hydraulics_{Hydraulics::off};
   std::atomic<bool> watchdog_toggle_{false};
   std::atomic<bool> hold_far_ends_{false};
