@@ -16,6 +16,18 @@ function(rig_vm_test name guest)
   set_tests_properties(vm.${name} PROPERTIES LABELS vm SKIP_RETURN_CODE 77 TIMEOUT 300)
 endfunction()
 
+# rigd's socketcan backend against the simulated CiA 402 drive (hal/sim/tools) as a separate
+# process on a real vcan0, the bus recorded by candump and judged by check_can_trace.py. Before the
+# comedilib check below: it needs no comedi.
+if(TARGET rigd AND TARGET rigd-sim-drive)
+  rig_vm_test(socketcan_drive socketcan_drive.sh
+              ARGS $<TARGET_FILE:rigd> $<TARGET_FILE:rigd-sim-drive>
+                   ${CMAKE_CURRENT_SOURCE_DIR}/socketcan_rig.yaml
+                   ${CMAKE_CURRENT_SOURCE_DIR}/check_can_trace.py)
+  # Judged on its average SYNC rate against the wall clock, like vm.rigd_comedi_loop.
+  set_tests_properties(vm.socketcan_drive PROPERTIES RUN_SERIAL TRUE)
+endif()
+
 find_package(PkgConfig)
 if(PkgConfig_FOUND)
   pkg_check_modules(RIG_VM_COMEDILIB IMPORTED_TARGET comedilib)

@@ -1,0 +1,48 @@
+# Guest side of vm.socketcan_drive: on a real vcan0, the simulated CiA 402 drive ($2, node 1) runs
+# as its own process, candump records the bus, rigd ($1) runs tests/vm/socketcan_rig.yaml ($3) on
+# the real clock, then check_can_trace.py ($4) judges the trace against rigd's records.
+set -eu
+rigd="$1" drive="$2" config="$3" checker="$4"
+results="$RIGD_VM_RESULTS"
+command -v python3 >/dev/null || { echo "SKIP: no python3 for $checker"; exit 77; }
+command -v candump >/dev/null || { echo "SKIP: no candump (Debian package can-utils)"; exit 77; }
+# iproute2's ip, not busybox's applet (tests/vm/README.md).
+ip=""
+for p in /usr/sbin/ip /sbin/ip; do
+  if [ -x "$p" ]; then ip="$p" && break; fi
+done
+[ -n "$ip" ] || { echo "SKIP: no iproute2 ip"; exit 77; }
+
+"$ip" link add dev vcan0 type vcan
+"$ip" link set up vcan0
+
+candump_pid="" drive_pid=""
+stop_helpers() {
+  # candump flushes its log when interrupted; the drive exits on SIGTERM.
+  if [ -n "$drive_pid" ]; then kill -TERM "$drive_pid" 2>/dev/null || true; fi
+  if [ -n "$candump_pid" ]; then kill -INT "$candump_pid" 2>/dev/null || true; fi
+  if [ -n "$drive_pid" ]; then wait "$drive_pid" 2>/dev/null || true; fi
+  if [ -n "$candump_pid" ]; then wait "$candump_pid" 2>/dev/null || true; fi
+  drive_pid="" candump_pid=""
+}
+trap stop_helpers EXIT
+
+candump -L vcan0 >"$results/can.log" 2>"$results/candump.err" &
+candump_pid=$!
+"$drive" --interface vcan0 --node 1 </dev/null >"$results/drive.log" 2>&1 &
+drive_pid=$!
+# The master resets the node and waits for its boot-up message: both must be listening first.
+sleep 1
+kill -0 "$drive_pid" 2>/dev/null || { cat "$results/drive.log"; echo "FAIL: the drive exited"; exit 1; }
+
+out="$results/run"
+rm -rf "$out"
+rc=0
+"$rigd" run --config "$config" --out "$out" </dev/null >"$results/rigd.log" 2>&1 || rc=$?
+sleep 0.2
+stop_helpers
+tr '\r' '\n' <"$results/rigd.log" | grep -v '^  running ' || true
+echo "--- drive log (tail)"
+tail -n 20 "$results/drive.log" || true
+[ "$rc" -eq 0 ] || { echo "FAIL: rigd run exited with status $rc"; exit 1; }
+python3 "$checker" "$results/can.log" "$out"
