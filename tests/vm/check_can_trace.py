@@ -216,10 +216,14 @@ def check_tracking(rows, run_dir):
 def main(can_log, run_dir):
     frames = read_frames(can_log)
     check(bool(frames), f"{len(frames)} frames in {can_log}")
-    syncs = [t for t, cob, d in frames if cob == SYNC_ID]
     rpdos = [(t, u16(d, 0), i32(d, 2)) for t, cob, d in frames if cob == RPDO1_ID and len(d) == 6]
     tpdo1 = [(t, u16(d, 0)) for t, cob, d in frames if cob == TPDO1_ID and len(d) == 6]
     tpdo2 = [(t, i32(d, 0)) for t, cob, d in frames if cob == TPDO2_ID and len(d) == 4]
+    # rigd sends SYNCs only from its loop (and at shutdown), each followed by an RPDO1: a SYNC
+    # before the first RPDO1 came from elsewhere (the guest script's diagnostic primer).
+    first = next((i for i, (_, cob, _) in enumerate(frames) if cob == RPDO1_ID), len(frames))
+    first = max((i for i in range(first) if frames[i][1] == SYNC_ID), default=first)
+    syncs = [t for t, cob, _ in frames[first:] if cob == SYNC_ID]
     print(f"  {len(syncs)} SYNC, {len(rpdos)} RPDO1, {len(tpdo1)} TPDO1, {len(tpdo2)} TPDO2")
 
     check_run(run_dir)

@@ -35,6 +35,14 @@ drive_pid=$!
 sleep 1
 kill -0 "$drive_pid" 2>/dev/null || { cat "$results/drive.log"; echo "FAIL: the drive exited"; exit 1; }
 
+# Diagnosis only (RIG_VM_CAN_PRIME_SYNC=1): one SYNC from outside right after rigd's NMT start,
+# so the drive's first TPDO2 is queued before rigd's first cycle. Without it the socketcan backend
+# has no position on cycle 0 and the run sequence's hydraulics_low is refused (the report in
+# tests/vm/README.md); the checker ignores SYNCs before rigd's first RPDO1.
+if [ "${RIG_VM_CAN_PRIME_SYNC:-0}" = 1 ]; then
+  # rigd's third NMT command (reset communication, pre-operational, start) starts the node.
+  (candump -n 3 vcan0,000:7FF >/dev/null 2>&1 && cansend vcan0 080#) &
+fi
 out="$results/run"
 rm -rf "$out"
 rc=0
