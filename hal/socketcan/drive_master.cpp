@@ -106,6 +106,7 @@ SetupResult DriveMaster::start(const Waiter& waiter) {
   state_ = State::unknown;
   fault_ = DriveFault::none;
   last_heartbeat_s_ = -1.0;
+  operational_seen_ = false;
   stop_.store(false);
   return SetupResult::success();
 }
@@ -212,7 +213,13 @@ void DriveMaster::handle(const CanFrame& f) noexcept {
     case canopen::Function::heartbeat:
       if (const auto hb = canopen::decode_heartbeat(f)) {
         heartbeat_seen_ = true;
-        if (hb->state != canopen::NmtState::operational) latch(DriveFault::not_operational);
+        // A node leaving OPERATIONAL is a fault; the pre-operational heartbeats it may still
+        // send between our NMT start and taking it (one producer period) are not.
+        if (hb->state == canopen::NmtState::operational) {
+          operational_seen_ = true;
+        } else if (operational_seen_) {
+          latch(DriveFault::not_operational);
+        }
       }
       break;
     default:

@@ -120,7 +120,8 @@ class DriveMaster {
   double last_heartbeat_s_ = -1.0;  // < 0: no heartbeat yet (the consumer starts at the first)
   double now_s_ = 0.0;
   bool heartbeat_seen_ = false;
-  int reset_pulse_ = 0;  // cycles left of the fault-reset bit
+  bool operational_seen_ = false;  // a heartbeat said OPERATIONAL since start()
+  int reset_pulse_ = 0;            // cycles left of the fault-reset bit
   std::atomic<bool> stop_{false};
   std::atomic<bool> reset_requested_{false};
 };

@@ -1,5 +1,6 @@
 #include "socketcan/socketcan_backend.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "canopen/nmt.hpp"
@@ -50,6 +51,8 @@ SocketCanConfig read_config(config::Reader& r, std::size_t channels, double peri
     d.done();
     c.drives.push_back(e);
   }
+  const double stale_s = r.number("position_stale_s", config::Range::positive(), 3.0 * period_s);
+  c.stale_cycles = static_cast<std::uint64_t>(std::max(1.0, std::round(stale_s / period_s)));
   r.done();
   return c;
 }
@@ -75,7 +78,36 @@ SetupResult SocketCanBackend::open() {
       return SetupResult::failure(config_.interface + ": " + r.reason);
     }
   }
-  return SetupResult::success();
+  return prime_positions();
+}
+
+// The loop's first cycle must already know where every piston is (the supervisor will not
+// pressurise with an invalid feedback, and a TPDO only answers a SYNC one cycle later): one
+// SYNC now, and wait for every drive's position actual.
+SetupResult SocketCanBackend::prime_positions() {
+  constexpr double kTimeout_s = 0.5;
+  if (!bus_->send(sync_frame_)) return SetupResult::failure(config_.interface + ": SYNC not sent");
+  const double t0 = waiter_.now_s();
+  canopen::CanFrame f;
+  for (;;) {
+    while (bus_->receive(f)) {
+      for (auto& d : drives_) d->handle(f);
+    }
+    bool all = true;
+    for (const auto& d : drives_) all = all && d->has_position();
+    if (all) return SetupResult::success();
+    if (waiter_.now_s() - t0 > kTimeout_s) break;
+    waiter_.idle();
+  }
+  for (auto& d : drives_) d->quick_stop();
+  std::string missing;
+  for (const auto& d : drives_) {
+    if (!d->has_position()) missing += " " + std::to_string(d->node());
+  }
+  return SetupResult::failure(config_.interface +
+                              ": no position actual (TPDO2) within 0.5 s of a "
+                              "SYNC from node(s)" +
+                              missing + ": check the drive's PDO mapping");
 }
 
 void SocketCanBackend::close() noexcept {
@@ -102,7 +134,8 @@ StepStatus SocketCanBackend::read(Sample& sample) noexcept {
     }
     if (d.has_position()) {
       ch.position_m = d.position_m();
-      ch.mark(Signal::position, quiet_cycles_[i] >= kStaleCycles ? Fault::stale : Fault::none);
+      ch.mark(Signal::position,
+              quiet_cycles_[i] >= config_.stale_cycles ? Fault::stale : Fault::none);
     }
     if (d.fault() != DriveFault::none || d.state() == canopen::cia402::State::fault ||
         d.state() == canopen::cia402::State::fault_reaction_active) {

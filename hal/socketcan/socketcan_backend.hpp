@@ -7,7 +7,7 @@
 //        counts_per_rev: 10000, position_counts_per_m: 1.0e6, heartbeat_timeout_ms: 100,
 //        heartbeat_producer_ms: 20, sync: true}
 // read(): drains the bus (TPDOs, EMCY, heartbeats), fills channel.position_m from position
-// actual (stale when no fresh TPDO2 for kStaleCycles cycles) and marks every other signal
+// actual (stale when no fresh TPDO2 for position_stale_s) and marks every other signal
 // missing; error while any drive is faulted. write(): one SYNC, then one RPDO per drive with
 // drive_speed_radps. safe(): quick stop. close(): disable voltage.
 
@@ -30,6 +30,9 @@ struct DriveEntry {
 struct SocketCanConfig {
   std::string interface = "can0";
   std::vector<DriveEntry> drives;
+  // A fresh position is expected every cycle; after this many cycles without one it is stale
+  // (YAML position_stale_s, default 3 periods: a busy bus or a late wake can skip one).
+  std::uint64_t stale_cycles = 3;
 };
 
 // Reads hal.socketcan (calls r.done()). Errors land in the reader's context.
@@ -37,9 +40,6 @@ struct SocketCanConfig {
 
 class SocketCanBackend final : public hal::Backend {
  public:
-  // A fresh position is expected every cycle; after this many without one it is stale.
-  static constexpr std::uint64_t kStaleCycles = 3;
-
   // bus == nullptr: a SocketCanBus on config.interface, opened by open(). Otherwise the given
   // transport (tests: an InProcessBus endpoint), which must outlive the backend.
   explicit SocketCanBackend(SocketCanConfig config, canopen::CanBus* bus = nullptr,
@@ -61,6 +61,8 @@ class SocketCanBackend final : public hal::Backend {
   SocketCanConfig config_;
   SocketCanBus socket_;
   canopen::CanBus* bus_;
+  [[nodiscard]] SetupResult prime_positions();
+
   Waiter waiter_;
   std::vector<std::unique_ptr<DriveMaster>> drives_;
   std::vector<std::uint64_t> seen_updates_;

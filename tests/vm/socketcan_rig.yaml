@@ -53,6 +53,9 @@ hal:
   backend: socketcan
   socketcan:
     interface: vcan0
+    # A TCG guest wakes rigd and the drive process tens of ms late: a position is stale only
+    # after 100 ms without a TPDO2 (a rig PC's default is 3 periods).
+    position_stale_s: 0.1
     drives:
       # rpm on the wire, the drive's default (object 0x2100 = 0). Heartbeats every 20 ms, lost
       # after 500 ms: generous, because a TCG guest can stall a process for tens of ms.

@@ -4,7 +4,7 @@
 //
 //   rigd-sim-drive --interface vcan0 --node 1 [--rig config/rigs/paper002.yaml]
 //                  [--velocity-unit rpm|counts_per_s] [--counts-per-rev N]
-//                  [--position-counts-per-m N]
+//                  [--position-counts-per-m N] [--sync-loss-periods N]
 //
 // With --rig the motor turns the pump of that EHA (read by rig::sim::read_eha) and 0x6064
 // reports its piston position; without, a bare inertia on a 1 mm/rad screw. Runs the node at
@@ -49,13 +49,14 @@ struct Options {
   rig::sim::DriveVelocityUnit unit = rig::sim::DriveVelocityUnit::rpm;
   long counts_per_rev = 10000;
   long position_counts_per_m = 1000000;
+  long sync_loss_periods = 3;
 };
 
 int usage(const char* why) {
   std::fprintf(stderr,
                "rigd-sim-drive: %s\nusage: rigd-sim-drive --interface IF [--node 1..127] "
                "[--rig EHA.yaml] [--velocity-unit rpm|counts_per_s] [--counts-per-rev N] "
-               "[--position-counts-per-m N]\n",
+               "[--position-counts-per-m N] [--sync-loss-periods N]\n",
                why);
   return 2;
 }
@@ -105,6 +106,12 @@ int main(int argc, char** argv) {
       } else {
         return usage("--velocity-unit must be rpm or counts_per_s");
       }
+    } else if (a == "--sync-loss-periods") {
+      // An emulated or loaded host delivers SYNC late and in bursts; the default (3 periods)
+      // is a real drive's.
+      const auto n = positive(v);
+      if (!n || *n > 100000) return usage("--sync-loss-periods must be 1..100000");
+      o.sync_loss_periods = *n;
     } else if (a == "--counts-per-rev" || a == "--position-counts-per-m") {
       const auto n = positive(v);
       if (!n || *n > 0x7FFFFFFFL) return usage((a + " must be a positive integer").c_str());
@@ -146,6 +153,7 @@ int main(int argc, char** argv) {
   config.velocity_unit = o.unit;
   config.counts_per_rev = static_cast<std::uint32_t>(o.counts_per_rev);
   config.position_counts_per_m = static_cast<std::uint32_t>(o.position_counts_per_m);
+  config.sync_loss_periods = static_cast<std::uint32_t>(o.sync_loss_periods);
   rig::sim::Cia402Drive drive(bus, *load, config);
 
   std::signal(SIGTERM, on_signal);

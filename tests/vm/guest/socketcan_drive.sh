@@ -14,6 +14,9 @@ done
 [ -n "$ip" ] || { echo "SKIP: no iproute2 ip"; exit 77; }
 
 "$ip" link add dev vcan0 type vcan
+# A CAN interface queues 10 frames by default; a late wake's catch-up burst (several cycles'
+# SYNC + RPDO at once) overflows that and the raw socket's send fails with ENOBUFS.
+"$ip" link set vcan0 txqueuelen 1000
 "$ip" link set up vcan0
 
 candump_pid="" drive_pid=""
@@ -29,20 +32,14 @@ trap stop_helpers EXIT
 
 candump -L vcan0 >"$results/can.log" 2>"$results/candump.err" &
 candump_pid=$!
-"$drive" --interface vcan0 --node 1 </dev/null >"$results/drive.log" 2>&1 &
+# Under TCG a process wakes up to tens of ms late and SYNCs come in bursts: the drive's lost-SYNC
+# limit is widened from a real drive's 3 periods to 200 (the test judges the mean cadence).
+"$drive" --interface vcan0 --node 1 --sync-loss-periods 200 </dev/null >"$results/drive.log" 2>&1 &
 drive_pid=$!
 # The master resets the node and waits for its boot-up message: both must be listening first.
 sleep 1
 kill -0 "$drive_pid" 2>/dev/null || { cat "$results/drive.log"; echo "FAIL: the drive exited"; exit 1; }
 
-# Diagnosis only (RIG_VM_CAN_PRIME_SYNC=1): one SYNC from outside right after rigd's NMT start,
-# so the drive's first TPDO2 is queued before rigd's first cycle. Without it the socketcan backend
-# has no position on cycle 0 and the run sequence's hydraulics_low is refused (the report in
-# tests/vm/README.md); the checker ignores SYNCs before rigd's first RPDO1.
-if [ "${RIG_VM_CAN_PRIME_SYNC:-0}" = 1 ]; then
-  # rigd's third NMT command (reset communication, pre-operational, start) starts the node.
-  (candump -n 3 vcan0,000:7FF >/dev/null 2>&1 && cansend vcan0 080#) &
-fi
 out="$results/run"
 rm -rf "$out"
 rc=0
