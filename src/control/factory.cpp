@@ -69,11 +69,11 @@ std::unique_ptr<Controller> make(config::Reader& r, const ChannelContext& channe
   for (const auto& entry : kRegistry) {
     if (entry.type != type) continue;
     if (!can_drive(entry.drives, channel.actuator)) {
-      r.error("type", "'" + type + "' commands a " +
-                          (channel.actuator == Actuator::valve ? "servo-pump drive"
-                                                               : "servovalve") +
-                          ", but this channel's actuator is a " +
-                          (channel.actuator == Actuator::valve ? "valve" : "drive"));
+      r.error("type",
+              "'" + type + "' commands a " +
+                  (channel.actuator == Actuator::valve ? "servo-pump drive" : "servovalve") +
+                  ", but this channel's actuator is a " +
+                  (channel.actuator == Actuator::valve ? "valve" : "drive"));
       return nullptr;
     }
     auto controller = entry.build(r, channel);
