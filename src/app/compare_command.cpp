@@ -7,6 +7,7 @@
 #include <iostream>
 
 #include "app/exit_codes.hpp"
+#include "app/summary.hpp"
 #include "app/telemetry_csv.hpp"
 #include "rt/cycle.hpp"
 #include "telemetry/columns.hpp"
@@ -49,6 +50,21 @@ std::string summary_json(const CompareResult& c, const Scenario& s) {
         .field("fault", fault_name(v.run))
         .field("warning", v.run.channels.front().warning)
         .field("telemetry", v.slug + "/telemetry.csv");
+    // The top-level figures are channel 0's (the channel the scenario compares); every
+    // channel's are listed too (paper 002: the load simulator's force error beside the EHA's).
+    j.key("channels").begin_array();
+    for (const auto& each : v.run.channels) {
+      j.begin_object()
+          .field("channel", each.name)
+          .field("controller", each.controller)
+          .field("pe", each.metrics.pe)
+          .field("rmse", each.metrics.rmse)
+          .field("mean_abs", each.metrics.mean_abs)
+          .field("std_abs", each.metrics.std_abs)
+          .field("unit", telemetry::unit_of(each.controlled))
+          .end_object();
+    }
+    j.end_array();
     if (v.step.valid) {
       j.key("step")
           .begin_object()
@@ -84,23 +100,35 @@ std::string summary_csv(const CompareResult& c) {
 std::string table(const CompareResult& c, const Scenario& s) {
   std::string out = "rigd compare: " + s.file + "\n  " + s.title + "\n\n";
   int width = 7;
-  for (const auto& v : c.variants) width = std::max(width, static_cast<int>(v.variant.size()));
+  int cwidth = 10;
+  for (const auto& v : c.variants) {
+    width = std::max(width, static_cast<int>(v.variant.size()));
+    for (const auto& ch : v.run.channels) {
+      width = std::max(width, 2 + static_cast<int>(ch.name.size()));
+      cwidth = std::max(cwidth, static_cast<int>(ch.controller.size()));
+    }
+  }
   char line[512];
-  std::snprintf(line, sizeof line, "  %-*s %-12s %11s %11s %11s %11s %8s %8s  %s\n", width,
-                "variant", "controller", "PE", "RMSE", "mean|e|", "std|e|", "cycles", "dropped",
-                "fault");
+  std::snprintf(line, sizeof line, "  %-*s %-*s %11s %11s %11s %11s %8s %8s  %s\n", width,
+                "variant", cwidth, "controller", "PE", "RMSE", "mean|e|", "std|e|", "cycles",
+                "dropped", "fault");
   out += line;
   for (const auto& v : c.variants) {
-    const auto& ch = v.run.channels.front();
-    const char* u = telemetry::unit_of(ch.controlled);
-    std::snprintf(line, sizeof line,
-                  "  %-*s %-12s %9.4g %-1s %9.4g %-1s %9.4g %-1s %9.4g %-1s %8llu %8llu  %s\n",
-                  width, v.variant.c_str(), ch.controller.c_str(), ch.metrics.pe, u,
-                  ch.metrics.rmse, u, ch.metrics.mean_abs, u, ch.metrics.std_abs, u,
-                  static_cast<unsigned long long>(v.run.stats.cycles),
-                  static_cast<unsigned long long>(v.run.dropped_records),
-                  v.run.trip.code == safety::FaultCode::none ? "-" : fault_name(v.run).c_str());
-    out += line;
+    // One row per channel; a second channel's row (a load simulator) is indented under it.
+    for (std::size_t i = 0; i < v.run.channels.size(); ++i) {
+      const auto& ch = v.run.channels[i];
+      const char* u = telemetry::unit_of(ch.controlled);
+      const std::string label = i == 0 ? v.variant : "  " + ch.name;
+      std::snprintf(
+          line, sizeof line,
+          "  %-*s %-12s %9.4g %-1s %9.4g %-1s %9.4g %-1s %9.4g %-1s %8llu %8llu  %s\n", width,
+          label.c_str(), ch.controller.c_str(), ch.metrics.pe, u, ch.metrics.rmse, u,
+          ch.metrics.mean_abs, u, ch.metrics.std_abs, u,
+          static_cast<unsigned long long>(v.run.stats.cycles),
+          static_cast<unsigned long long>(v.run.dropped_records),
+          v.run.trip.code == safety::FaultCode::none || i > 0 ? "-" : fault_name(v.run).c_str());
+      out += line;
+    }
   }
   for (const auto& v : c.variants) {
     for (const auto& ch : v.run.channels) {
@@ -124,11 +152,12 @@ std::string table(const CompareResult& c, const Scenario& s) {
     }
   }
   if (!c.variants.empty()) {
-    const auto& w = c.variants.front().run.channels.front().window;
-    std::snprintf(line, sizeof line, "\n  metrics window %.2f..%.2f s%s\n", w.start_s,
-                  std::min(w.end_s, c.variants.front().run.duration_s),
-                  w.whole_run_fallback ? " (whole run)" : "");
-    out += line;
+    // The window as the longest variant filled it: a variant that tripped early is visible in
+    // its fault column, not as a window that ends before it starts.
+    double end_s = 0.0;
+    for (const auto& v : c.variants) end_s = std::max(end_s, v.run.duration_s);
+    out += "\n  metrics window " +
+           window_text(c.variants.front().run.channels.front().window, end_s) + "\n";
   }
   return out;
 }

@@ -21,6 +21,15 @@ std::string histogram_line(const char* name, const telemetry::Histogram& h) {
 
 }  // namespace
 
+std::string window_text(const telemetry::Window& w, double run_end_s) {
+  if (run_end_s < w.start_s) {
+    return format("%.2f.. s: the run ended at %.2f s, before the window (no samples)", w.start_s,
+                  run_end_s);
+  }
+  return format("%.2f..%.2f s%s", w.start_s, std::min(w.end_s, run_end_s),
+                w.whole_run_fallback ? " (whole run)" : "");
+}
+
 std::string summary_text(const RunResult& r, const RigSetup& setup) {
   std::string s;
   s += "rigd run: " + setup.source;
@@ -33,11 +42,10 @@ std::string summary_text(const RunResult& r, const RigSetup& setup) {
               "mean|e|", "std|e|", "window");
   for (const auto& c : r.channels) {
     const char* unit = telemetry::unit_of(c.controlled);
-    s += format("  %-10s %-10s %10.4g %-1s %10.4g %-1s %10.4g %-1s %10.4g %-1s   %.2f..%.2f s%s\n",
+    s += format("  %-10s %-10s %10.4g %-1s %10.4g %-1s %10.4g %-1s %10.4g %-1s   %s\n",
                 c.name.c_str(), c.controller.c_str(), c.metrics.pe, unit, c.metrics.rmse, unit,
-                c.metrics.mean_abs, unit, c.metrics.std_abs, unit, c.window.start_s,
-                std::min(c.window.end_s, r.duration_s),
-                c.window.whole_run_fallback ? " (whole run)" : "");
+                c.metrics.mean_abs, unit, c.metrics.std_abs, unit,
+                window_text(c.window, r.duration_s).c_str());
   }
   s += format(
       "\nloop: %llu cycles, %llu overruns, %llu skipped ticks, %llu records written, "

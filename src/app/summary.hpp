@@ -12,4 +12,8 @@ std::string describe_trip(const RunResult& r);
 
 std::string summary_text(const RunResult& result, const RigSetup& setup);
 
+// "1.00..3.00 s" of a metrics window as far as a run that ended at `run_end_s` filled it; a run
+// that ended before the window opened says so (its metrics have no samples).
+std::string window_text(const telemetry::Window& w, double run_end_s);
+
 }  // namespace rig::app
