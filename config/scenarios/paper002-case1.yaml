@@ -2,11 +2,21 @@
 # no load (the load simulator holds F = 0 in force control while the main EHA moves it).
 # Paper: adaptive backstepping error mostly within +/-0.02 mm, fuzzy PID close, PID worst.
 # Variants (channel 0, the main EHA; its command is the motor speed in rad/s):
-#  - adaptive backstepping: sec. IV-B's gains (m = 50 kg, H = 2.5, delta = 0.4, k1 = 10, k3 = 4,
-#    k4 = 5, T_g, T_h1, T_h2), the nominal model = config/rigs/paper002.yaml (leakage = the
-#    pump's k_leakage 1.8e-12 + the piston's C_t 1e-13), no load compensation (the paper's law).
-#  - fuzzy PID: base gains = the PID's; E = 1000 e (3 labels = 3 mm), EC = 100 de/dt (3 labels =
-#    30 mm/s), each gain tuned over +/-3 labels of 2000 / 400 / 80 (Kp 545..12545 (rad/s)/m).
+#  - adaptive backstepping: m = 50 kg, T_h1, T_h2 and k4 of sec. IV-B, the nominal model =
+#    config/rigs/paper002.yaml (leakage = k_leakage 1.8e-12 + C_t 1e-13). Re-tuned, because with
+#    IV-B's gains in SI the law cannot work here: (a) its static position stiffness is
+#    m (1 + k1 k2) = 50 (1 + 10 * 6.25) = 3.2 kN/m, so the plant's 200-250 N seal friction (part of
+#    d, and above m H = 125 N) alone holds ~80 mm of error; (b) the command's gain on z34 is
+#    k3 / (a_h1 D) = 4 / 210 = 0.02 (rad/s)/(m/s^2) (law header's scaling), so any flow the model
+#    misses (check valves, shuttle, drive lag) leaves tens of m/s^2 in z34; (c) the a_g adaptation
+#    (T_g) integrates z34 x34d', a jerk built from the differentiated velocity estimate, and drove
+#    a_g1 from 1 to ~2000 and g_hat negative. Here k1 = 80, k2 = H / delta = 5 / 0.03 = 167
+#    (stiffness 6.7e5 N/m: 0.3 mm under 200 N), k3 = 1000 (5 (rad/s)/(m/s^2)), T_g = 0, and the
+#    measured load cell force as d_hat (without it 10 kN leaves z1 = -F / (m (1 + k1 k2)) = 15 mm).
+#  - fuzzy PID: base gains = the PID's; E = 1000 e (3 labels = 3 mm), EC = 10 de/dt (3 labels =
+#    300 mm/s: with 30 mm/s the rate term saturated at every reversal), Kp and Ki tuned over
+#    +/-3 labels of 2000 / 400 (Kp 545..12545 (rad/s)/m), Kd left at the PID's (dkd 0; a quick
+#    trial, not a search).
 #  - PID: K_P 0.25, K_I 0.05, K_D 0.01 of sec. IV-B read as V/mm into the servopack's speed
 #    reference (6 V per 1500 rpm): 6545 (rad/s)/m, 1309 (rad/s)/(m s), 261.8 (rad/s)/(m/s);
 #    the derivation is in ../paper002.yaml.
@@ -20,12 +30,15 @@ variants:
   - name: adaptive backstepping
     controller:
       type: adaptive_backstepping
-      k1: 10
-      k3: 4
+      # Not IV-B's gains, see the header: k1 = 10, k3 = 4, delta = 0.4 and T_g give a 121 mm
+      # error (case 1) and trip the stroke limit (cases 2, 3) on this plant.
+      k1: 80
+      k3: 1000
       k4: 5
-      H_mps2: 2.5
-      delta_mps: 0.4
-      Tg: [1, 1.0e-2, 0]
+      H_mps2: 5
+      delta_mps: 0.03
+      load_compensation: measured_force
+      Tg: [0, 0, 0]
       Th1: 0.1
       Th2: [0, 10, 1.0e-3, 1.0e-4, 1.0e-3]
       model: {area_a_m2: 1.9635e-3, area_b_m2: 1.3477e-3, volume_a_m3: 3.945e-4, volume_b_m3: 3.022e-4, bulk_modulus_Pa: 7.0e8, mass_kg: 50, leakage_m3_per_s_Pa: 1.9e-12, displacement_m3_per_rad: 1.5915e-6}
@@ -36,10 +49,10 @@ variants:
       ki: 1309.0
       kd: 261.8
       e_scale: 1000
-      de_scale: 100
+      de_scale: 10
       dkp_scale: 2000
       dki_scale: 400
-      dkd_scale: 80
+      dkd_scale: 0
       derivative_filter_Hz: 30
   - name: PID
     controller:
