@@ -45,6 +45,11 @@ std::string locate(const DeviceEntry& d, const std::string& reason) {
   return d.where + ": device '" + d.name + "': " + reason;
 }
 
+// The converter read one of its range ends: the true value is beyond what it can tell.
+bool at_range_end(std::uint32_t counts, std::uint32_t maxdata) noexcept {
+  return counts == 0 || counts >= maxdata;
+}
+
 bool output_level(const DigitalRole& role, bool on) noexcept {
   return on == role.active_high;
 }
@@ -155,8 +160,7 @@ StepStatus DaqBackend::read(Sample& sample) noexcept {
       }
       const auto counts = in_[d].counts[i];
       const auto maxdata = resolved_[d].analog_inputs[i].maxdata;
-      const auto r =
-          hal::volts_to_si(in_[d].value[i], counts == 0 || counts >= maxdata, in.scaling);
+      const auto r = hal::volts_to_si(in_[d].value[i], at_range_end(counts, maxdata), in.scaling);
       *out[s] = r.si;
       y.fault[s] = r.fault;
     }
@@ -210,7 +214,7 @@ std::vector<LineReading> DaqBackend::probe() {
     r.resolved = resolved_[ref.device].analog_inputs[ref.line];
     r.counts = in_[ref.device].counts[ref.line];
     r.value = read_ok_[ref.device] ? in_[ref.device].value[ref.line] : std::nan("");
-    if (s) r.si = hal::volts_to_si(r.value, r.counts == 0 || r.counts >= r.resolved.maxdata, *s);
+    if (s) r.si = hal::volts_to_si(r.value, at_range_end(r.counts, r.resolved.maxdata), *s);
     lines.push_back(r);
   };
   for (std::size_t c = 0; c < config_.channels.size(); ++c) {

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "sim/rk4.hpp"
+
 namespace rig::sim {
 namespace {
 
@@ -141,35 +143,18 @@ void Plant::project(Vec& s) const noexcept {
 void Plant::step(double h) noexcept {
   Vec s{state_.position_m,    state_.velocity_mps, state_.pressure_a_Pa,
         state_.pressure_b_Pa, state_.spool,        state_.spool_rate};
-  auto axpy = [](const Vec& a, double k, const Vec& b) {
-    Vec r;
-    for (std::size_t i = 0; i < r.size(); ++i) r[i] = a[i] + k * b[i];
-    return r;
-  };
-  const Vec k1 = derivative(t_, s);
-  const Vec k2 = derivative(t_ + 0.5 * h, axpy(s, 0.5 * h, k1));
-  const Vec k3 = derivative(t_ + 0.5 * h, axpy(s, 0.5 * h, k2));
-  const Vec k4 = derivative(t_ + h, axpy(s, h, k3));
-  for (std::size_t i = 0; i < s.size(); ++i)
-    s[i] += h / 6.0 * (k1[i] + 2.0 * (k2[i] + k3[i]) + k4[i]);
+  s = rk4_step([this](double t, const Vec& x) { return derivative(t, x); }, t_, s, h);
   project(s);
   state_ = {s[kX], s[kV], s[kPa], s[kPb], s[kSpool], s[kSpoolRate]};
   t_ += h;
 }
 
 bool Plant::advance_to(double t_s, double max_step_s) noexcept {
-  const double span = t_s - t_;
-  if (!std::isfinite(span) || span < -1e-12 || !(max_step_s > 0.0)) return false;
-  if (span <= 0.0) return true;
-  // Equal substeps no longer than max_step_s; the tolerance keeps 1 ms / 25 us at 40 steps
-  // despite the rounding of t_s.
-  const double steps = std::ceil(span / max_step_s - 1e-9);
-  if (steps > 1.0e8) return false;  // a clock jump, not a cycle
-  const auto n = static_cast<long>(steps);
-  const double h = span / static_cast<double>(n);
-  const double t_end = t_s;
-  for (long i = 0; i < n; ++i) step(h);
-  t_ = t_end;
+  const auto sub = substeps(t_s - t_, max_step_s);
+  if (!sub) return false;
+  if (sub->n == 0) return true;
+  for (long i = 0; i < sub->n; ++i) step(sub->h);
+  t_ = t_s;
   const auto& s = state_;
   return std::isfinite(s.position_m) && std::isfinite(s.velocity_mps) &&
          std::isfinite(s.pressure_a_Pa) && std::isfinite(s.pressure_b_Pa) &&

@@ -76,7 +76,9 @@ TEST(RealTimePath, FullCycleAllocatesNothingInSteadyState) {
 // Every controller of the shipped scenarios, in its scenario's own rig, through the full cycle.
 TEST(RealTimePath, EveryShippedControllerAllocatesNothingInSteadyState) {
   for (const char* name : {"paper000-case1", "paper000-experiment", "paper004-step",
-                           "paper003-large-load", "paper001-1hz"}) {
+                           "paper003-large-load", "paper001-1hz",
+                           // the EHA and its coupled load simulator; the drive-command laws
+                           "paper002-case2"}) {
     const app::Scenario s =
         app::load_scenario(std::string(RIG_SOURCE_DIR "/config/scenarios/") + name + ".yaml");
     ASSERT_TRUE(s.ok()) << name << ": " << s.errors.front().str();
