@@ -16,10 +16,22 @@
 #    a_g1 from 1 to ~2000 and g_hat negative. Here k1 = 80, k2 = H / delta = 5 / 0.03 = 167
 #    (stiffness 6.7e5 N/m: 0.3 mm under 200 N), k3 = 1000 (5 (rad/s)/(m/s^2)), T_g = 0, and the
 #    measured load cell force as d_hat (without it 10 kN leaves z1 = -F / (m (1 + k1 k2)) = 15 mm).
-#  - fuzzy PID: base gains = the PID's; E = 1000 e (3 labels = 3 mm), EC = 10 de/dt (3 labels =
-#    300 mm/s: with 30 mm/s the rate term saturated at every reversal), Kp and Ki tuned over
-#    +/-3 labels of 2000 / 400 (Kp 545..12545 (rad/s)/m), Kd left at the PID's (dkd 0; a quick
-#    trial, not a search).
+#  - fuzzy PID: Mamdani self-tuning PID (src/control/fuzzy_pid_rules.hpp: the classic 7-label
+#    dKp/dKi/dKd tables, made even under (e, ec) -> (-e, -ec)), the same tuning in all three cases.
+#    Base gains = the PID's (the tables are ZO on e = 0, so near the set point it is that PID);
+#    E = 1000 e (3 labels = 3 mm), EC = 10 de/dt (3 labels = 300 mm/s; 30 gives the same PE to
+#    0.1 mm); dkp 4000, dki 400, dkd 87.27 = kd / 3. At a tracked sine's peak error ec ~ 0, rule
+#    (PB, ZO): Kp = 6545 + 2 * 4000 = 14545 (rad/s)/m (2.2 x), Ki = 1309 - 2 * 400 = 509,
+#    Kd = 261.8 - 8/3 * 87.27 = 29 (the D term on dy/dt is velocity feedback: with K = D / A_H,
+#    v = K kp e / (1 + K kd), so the PID's kd costs 21 % of its tracking gain).
+#    Why it was worse than the PID (PE 6.06 / 44.3 / 3.50 mm): the published tables are odd in e,
+#    so dKp e was a one-signed term: in case 2 Kp fell to 2545 at e = +44 mm and rose to 9245 at
+#    -10 mm (peaks +44 / -31 mm against the PID's +/-31); Kd was left at the PID's (dkd 0: 2.2 mm
+#    of case 2's 13.7 now). Not windup: the drive never saturates (at most 197 of 314 rad/s, case
+#    2), and the EC scale did not matter.
+#    Honest caveat: the gain is simply the higher Kp at large |e|. The paper's PID gains are far
+#    below this plant's stability limit (loop gain K kp = 5.3 1/s; a plain PID with 4 x kp and ki
+#    gives 9.1 mm in case 2, 32 x still runs stably), so a re-tuned PID would match the fuzzy PID here.
 #  - PID: K_P 0.25, K_I 0.05, K_D 0.01 of sec. IV-B read as V/mm into the servopack's speed
 #    reference (6 V per 1500 rpm): 6545 (rad/s)/m, 1309 (rad/s)/(m s), 261.8 (rad/s)/(m/s);
 #    the derivation is in ../paper002.yaml.
@@ -56,9 +68,9 @@ variants:
       kd: 261.8
       e_scale: 1000
       de_scale: 10
-      dkp_scale: 2000
+      dkp_scale: 4000
       dki_scale: 400
-      dkd_scale: 0
+      dkd_scale: 87.27
       derivative_filter_Hz: 30
   - name: PID
     controller:

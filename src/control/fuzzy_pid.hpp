@@ -26,6 +26,15 @@
 // increment, not the stored integral: a gain change then causes no output jump). The D term
 // acts on the measurement (no derivative kick); ec, the fuzzy input, is the filtered rate of e.
 // The defaults above (no defaults in code for the gains or scales) are only an illustration.
+//
+// Tuning. Start from a working PID as the base gains: the tables are ZO at e = 0, so near the
+// set point the loop is that PID. e_scale = 3 / e_big, e_big the error that should get the full
+// schedule; de_scale = 3 / ec_big likewise for the rate. On a tracked sine the peak error comes
+// with ec ~ 0, where (PB, ZO) gives dKp = PM, dKi = NM, dKd = NB: there Kp = kp + ~2 dkp_scale,
+// Ki = ki - ~2 dki_scale, Kd = kd - ~8/3 dkd_scale (the clipped outer label's centroid);
+// dkd_scale = kd / 3 keeps Kd >= kd - 3 dkd_scale = 0 and lowers it to kd / 9 there. Paper 002's
+// three scenarios (config/scenarios/paper002-case*.yaml) document one such tuning on the simulated
+// EHA.
 
 #include <array>
 #include <memory>
