@@ -24,12 +24,9 @@ if(TARGET rigd AND TARGET rigd-sim-drive)
               ARGS $<TARGET_FILE:rigd> $<TARGET_FILE:rigd-sim-drive>
                    ${CMAKE_CURRENT_SOURCE_DIR}/socketcan_rig.yaml
                    ${CMAKE_CURRENT_SOURCE_DIR}/check_can_trace.py)
-  # Judged on its average SYNC rate against the wall clock, like vm.rigd_comedi_loop.
-  # DISABLED until issue 7 is finished (ctest lists it as "Not Run (Disabled)"): under TCG the
-  # run now reaches Operation Enabled and RUNNING, but about half the SYNC/RPDO frames of the
-  # catch-up bursts after late wakes are lost between rigd, the drive process and candump, and
-  # the run faults after ~1 s. Drop DISABLED to run it; tests/vm/README.md has the state.
-  set_tests_properties(vm.socketcan_drive PROPERTIES RUN_SERIAL TRUE DISABLED TRUE)
+  # Judged on its average SYNC rate against the wall clock, like vm.rigd_comedi_loop: alone on
+  # the host.
+  set_tests_properties(vm.socketcan_drive PROPERTIES RUN_SERIAL TRUE)
 endif()
 
 find_package(PkgConfig)

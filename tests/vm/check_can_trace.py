@@ -47,14 +47,21 @@ def check(ok, what):
         failures.append(what)
 
 
+# candump -d reports its socket's receive-queue overflows between the frames.
+DROPCOUNT = re.compile(r"^DROPCOUNT: .*\(total drops (\d+)\)")
+
+
 def read_frames(path):
-    frames = []
+    """The frames of a candump -L log and the number its socket dropped."""
+    frames, dropped = [], 0
     with open(path) as f:
         for line in f:
             m = FRAME.match(line)
             if m:
                 frames.append((float(m.group(1)), int(m.group(2), 16), bytes.fromhex(m.group(3))))
-    return frames
+            elif d := DROPCOUNT.match(line):
+                dropped = int(d.group(1))
+    return frames, dropped
 
 
 def u16(b, at):
@@ -133,8 +140,12 @@ def check_state_walk(rpdos, tpdo1):
     last_enable = max((i for i, w in enumerate(words) if w == CW_ENABLE), default=None)
     if last_enable is not None:
         after = runs(words[last_enable + 1:])
-        check(bool(after) and all(w in (CW_QUICK_STOP, CW_DISABLE_VOLTAGE) for w in after),
-              "after the last enable operation only quick stop 0x02 / disable voltage 0x00 "
+        # The station's hydraulics going off at the end shuts the power stage down (0x06, the
+        # speed already ramped to zero); rigd's safe() at exit quick-stops and disables voltage.
+        stops = (CW_SHUTDOWN, CW_QUICK_STOP, CW_DISABLE_VOLTAGE)
+        check(CW_QUICK_STOP in after and all(w in stops for w in after),
+              "after the last enable operation a quick stop 0x02, and only shutdown 0x06 / "
+              "quick stop 0x02 / disable voltage 0x00 "
               f"(then {' -> '.join(f'0x{w:02X}' for w in after) or 'nothing'})")
     if tpdo1:
         final = tpdo1[-1][1]
@@ -214,8 +225,10 @@ def check_tracking(rows, run_dir):
 
 
 def main(can_log, run_dir):
-    frames = read_frames(can_log)
+    frames, dropped = read_frames(can_log)
     check(bool(frames), f"{len(frames)} frames in {can_log}")
+    # Every judgement below counts frames: a trace with holes would blame rigd for candump.
+    check(dropped == 0, f"candump's socket dropped {dropped} frame(s)")
     rpdos = [(t, u16(d, 0), i32(d, 2)) for t, cob, d in frames if cob == RPDO1_ID and len(d) == 6]
     tpdo1 = [(t, u16(d, 0)) for t, cob, d in frames if cob == TPDO1_ID and len(d) == 6]
     tpdo2 = [(t, i32(d, 0)) for t, cob, d in frames if cob == TPDO2_ID and len(d) == 4]
