@@ -1,6 +1,7 @@
 #include "socketcan/drive_master.hpp"
 
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <numbers>
 #include <string>
@@ -18,9 +19,32 @@ namespace cw = canopen::cia402::cw;
 using canopen::cia402::State;
 
 namespace {
-// Cycles the fault-reset bit is held high: the drive samples the controlword at each SYNC, so a
-// few cycles make sure it sees the edge even if one RPDO is lost.
-constexpr int kResetPulseCycles = 4;
+using canopen::cia402::Goal;
+
+// The fault-reset bit is held high kResetPulseCycles: the drive samples the controlword at each
+// SYNC, so a few cycles make sure it sees the edge even if one RPDO is lost.
+
+bool in_fault_state(State s) noexcept {
+  return s == State::fault || s == State::fault_reaction_active;
+}
+
+// Power off: shutdown, whose target is Ready to switch on (CiA 402 transitions 2 from Switch on
+// disabled, 6 from Switched on, 8 from Operation enabled). Quick stop active has no shutdown
+// transition, so it leaves through Switch on disabled (12) and comes back with 2. The fault
+// states answer as for any goal.
+std::uint16_t power_off_controlword(State state, bool fault_reset) noexcept {
+  if (in_fault_state(state)) {
+    return canopen::cia402::master_controlword(state, Goal::disabled, fault_reset);
+  }
+  return state == State::quick_stop_active ? cw::kDisableVoltage : cw::kShutdown;
+}
+
+template <class... Args>
+std::string format(const char* fmt, Args... args) {
+  char buf[192];
+  std::snprintf(buf, sizeof buf, fmt, args...);
+  return buf;
+}
 
 std::int32_t saturate_i32(double v) noexcept {
   if (!std::isfinite(v)) return 0;
@@ -105,8 +129,12 @@ SetupResult DriveMaster::start(const Waiter& waiter) {
   }
   state_ = State::unknown;
   fault_ = DriveFault::none;
+  emcy_ = {};
   last_heartbeat_s_ = -1.0;
+  silence_s_ = 0.0;
   operational_seen_ = false;
+  reset_pulse_ = 0;
+  reset_grace_ = 0;
   stop_.store(false);
   return SetupResult::success();
 }
@@ -188,10 +216,7 @@ void DriveMaster::handle(const CanFrame& f) noexcept {
         const State next = canopen::cia402::decode_statusword(statusword_);
         // Latch on entering Fault only, so that a reset that the drive accepts is not undone by
         // the statusword that still shows Fault during the pulse.
-        if ((next == State::fault || next == State::fault_reaction_active) &&
-            state_ != State::fault && state_ != State::fault_reaction_active) {
-          latch(DriveFault::drive_fault);
-        }
+        if (in_fault_state(next) && !in_fault_state(state_)) latch(DriveFault::drive_fault);
         state_ = next;
         if (canopen::unpack(canopen::kTpdo1Map, f, 1, raw)) {
           velocity_radps_ =
@@ -213,6 +238,7 @@ void DriveMaster::handle(const CanFrame& f) noexcept {
     case canopen::Function::heartbeat:
       if (const auto hb = canopen::decode_heartbeat(f)) {
         heartbeat_seen_ = true;
+        nmt_state_ = hb->state;
         // A node leaving OPERATIONAL is a fault; the pre-operational heartbeats it may still
         // send between our NMT start and taking it (one producer period) are not.
         if (hb->state == canopen::NmtState::operational) {
@@ -231,23 +257,70 @@ void DriveMaster::update(double t_s) noexcept {
   now_s_ = t_s;
   if (last_heartbeat_s_ < 0.0 || heartbeat_seen_) last_heartbeat_s_ = t_s;
   heartbeat_seen_ = false;
-  if (t_s - last_heartbeat_s_ > config_.heartbeat_timeout_s) latch(DriveFault::heartbeat_lost);
+  const double silence_s = t_s - last_heartbeat_s_;
+  silence_s_ = std::fmax(silence_s_, silence_s);
+  if (silence_s > config_.heartbeat_timeout_s) latch(DriveFault::heartbeat_lost);
 }
 
-bool DriveMaster::send_rpdo(double target_radps) noexcept {
-  if (reset_requested_.exchange(false)) {
-    fault_ = DriveFault::none;
-    last_heartbeat_s_ = now_s_;
-    if (state_ == State::fault) reset_pulse_ = kResetPulseCycles;
-  }
-  using canopen::cia402::Goal;
-  const bool stop = stop_.load(std::memory_order_relaxed);
-  const Goal goal = stop || fault_ != DriveFault::none ? Goal::stopped : Goal::enabled;
+bool DriveMaster::faulted() const noexcept {
+  return fault_ != DriveFault::none || (in_fault_state(state_) && reset_grace_ == 0);
+}
+
+bool DriveMaster::send_rpdo(double target_radps, bool power_on) noexcept {
+  if (reset_grace_ > 0) --reset_grace_;
+  const bool stopped = stop_.load(std::memory_order_relaxed) || fault_ != DriveFault::none;
   const bool pulse = reset_pulse_ > 0;
   if (pulse) --reset_pulse_;
-  controlword_ = canopen::cia402::master_controlword(state_, goal, pulse);
-  const bool moving = goal == Goal::enabled && state_ == State::operation_enabled;
+  if (stopped) {
+    controlword_ = canopen::cia402::master_controlword(state_, Goal::stopped, pulse);
+  } else if (!power_on) {
+    controlword_ = power_off_controlword(state_, pulse);
+  } else {
+    controlword_ = canopen::cia402::master_controlword(state_, Goal::enabled, pulse);
+  }
+  const bool moving = !stopped && power_on && state_ == State::operation_enabled;
   return bus_.send(rpdo(controlword_, moving ? velocity_to_wire(target_radps) : 0));
+}
+
+std::string DriveMaster::fault_detail() const {
+  if (!faulted()) return {};
+  const std::string who = "node " + std::to_string(config_.node) + ": ";
+  const auto emcy = [&] {
+    return who + format("EMCY 0x%04X (register 0x%02X): %s", emcy_.error_code, emcy_.error_register,
+                        canopen::emcy_text(emcy_.error_code));
+  };
+  const auto drive = [&] {
+    if (!in_fault_state(state_)) {
+      return who + format("drive went to Fault (statusword now 0x%04X, %s)", statusword_,
+                          canopen::cia402::state_name(state_));
+    }
+    return who + format("drive in %s (statusword 0x%04X)",
+                        state_ == State::fault ? "Fault" : "Fault reaction active", statusword_);
+  };
+  std::string out;
+  const auto add = [&out](const std::string& part) { out += (out.empty() ? "" : "; ") + part; };
+  switch (fault_) {
+    case DriveFault::heartbeat_lost:
+      add(who + format("heartbeat lost (none for %.2f s, limit %.2f s)", silence_s_,
+                       config_.heartbeat_timeout_s));
+      break;
+    case DriveFault::emergency:
+      add(emcy());
+      break;
+    case DriveFault::drive_fault:
+      add(drive());
+      break;
+    case DriveFault::not_operational:
+      add(who +
+          format("left OPERATIONAL (heartbeat state %s)", canopen::nmt_state_name(nmt_state_)));
+      break;
+    case DriveFault::none:
+      break;
+  }
+  // What else the drive said, after the first cause.
+  if (fault_ != DriveFault::emergency && emcy_.error_code != 0) add(emcy());
+  if (fault_ != DriveFault::drive_fault && in_fault_state(state_)) add(drive());
+  return out;
 }
 
 void DriveMaster::quick_stop() noexcept {
@@ -263,8 +336,15 @@ void DriveMaster::disable() noexcept {
   (void)bus_.send(sync_frame_);
 }
 
-void DriveMaster::request_fault_reset() noexcept {
-  reset_requested_.store(true);
+void DriveMaster::reset_fault() noexcept {
+  fault_ = DriveFault::none;
+  emcy_ = {};
+  silence_s_ = 0.0;
+  last_heartbeat_s_ = now_s_;
+  if (in_fault_state(state_)) {
+    reset_pulse_ = kResetPulseCycles;
+    reset_grace_ = kResetGraceCycles;
+  }
 }
 
 }  // namespace rig::socketcan

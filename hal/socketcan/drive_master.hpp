@@ -3,9 +3,19 @@
 // SDO: heartbeat producer, the PDO layout of canopen/profile.hpp, communication cycle, mode of
 // operation (verified through 0x6061), then NMT start. Per cycle (RT): handle() each received
 // frame, update() with the loop time (heartbeat consumer), then send_rpdo() with the target
-// speed. The controlword comes from the CiA 402 state machine driver: shutdown -> switch on ->
-// enable operation; a fault (drive Fault state, EMCY, heartbeat lost) latches until the
-// operator calls request_fault_reset(), which also pulses the drive's fault-reset bit.
+// speed and whether the drive's power stage may be on.
+//
+// The controlword comes from the CiA 402 state machine driver, in this order of precedence:
+//   - a latched fault (drive Fault state, EMCY, heartbeat lost, left OPERATIONAL) or quick stop
+//     (quick_stop(), i.e. the backend's safe()): quick stop 0x02, zero speed. A fault latches
+//     until the operator's reset (reset_fault(): one fault-reset pulse, bit 7 rising, for a
+//     drive in Fault); the quick stop until resume(), which the backend calls when the station
+//     re-pressurises. Neither a reset nor a resume alone enables the drive.
+//   - power off (the station's hydraulics are off): shutdown 0x06, the drive waits in Ready to
+//     switch on (transitions 2, 6, 8; from Quick stop active through Switch on disabled, 12),
+//     zero speed.
+//   - otherwise shutdown -> switch on -> enable operation, and the target speed once the
+//     statusword shows Operation enabled.
 //
 // Units are converted here and nowhere else: rad/s inside; rpm or counts/s on the wire
 // (velocity_unit), counts of position actual per metre of piston travel.
@@ -15,6 +25,7 @@
 
 #include <atomic>
 #include <cstdint>
+#include <string>
 
 #include "canopen/can_bus.hpp"
 #include "canopen/cia402.hpp"
@@ -51,6 +62,13 @@ enum class DriveFault : std::uint8_t {
 };
 [[nodiscard]] const char* drive_fault_name(DriveFault f) noexcept;
 
+// Cycles after a reset request in which a drive still showing Fault is given time to answer
+// the pulse: the pulse is held kResetPulseCycles, the drive takes the edge at the SYNC after
+// the RPDO and its statusword comes back in the TPDO one cycle later; the rest is margin for a
+// lost frame. A drive still in Fault after this is faulted again.
+inline constexpr int kResetPulseCycles = 4;
+inline constexpr int kResetGraceCycles = kResetPulseCycles + 16;
+
 class DriveMaster {
  public:
   DriveMaster(canopen::CanBus& bus, DriveConfig config);
@@ -63,8 +81,9 @@ class DriveMaster {
   // RT. Heartbeat consumer check against the loop time.
   void update(double t_s) noexcept;
   // RT. Sends the RPDO: controlword from the state machine driver, target speed (rad/s,
-  // converted; non-finite -> 0). False when the bus refused the frame.
-  [[nodiscard]] bool send_rpdo(double target_radps) noexcept;
+  // converted; non-finite -> 0). power_on: the drive may be enabled (the station's hydraulics
+  // are on); false walks it to Ready to switch on. False when the bus refused the frame.
+  [[nodiscard]] bool send_rpdo(double target_radps, bool power_on) noexcept;
 
   // Async-signal-safe: sends the prebuilt quick-stop RPDO (controlword 0x02, velocity 0) and
   // a SYNC, and keeps later cycles at quick stop.
@@ -72,9 +91,13 @@ class DriveMaster {
   // Non-RT: disable voltage (RPDO + SYNC).
   void disable() noexcept;
 
-  // Operator reset: clears the latched fault; a drive in Fault gets one fault-reset pulse.
-  void request_fault_reset() noexcept;
-  // Leaves quick stop (a new run after safe()).
+  // RT, on the thread that runs handle()/update()/send_rpdo(): the operator's reset. Clears the
+  // latched fault (and the EMCY and heartbeat silence it reported), restarts the heartbeat
+  // consumer, and gives a drive in Fault one fault-reset pulse with the next RPDOs. A drive
+  // still showing Fault is not faulted() for kResetGraceCycles RPDOs, the time its answer to
+  // the pulse takes to come back. Leaves the quick stop latched.
+  void reset_fault() noexcept;
+  // Leaves quick stop: the backend calls it when the station's hydraulics go from off to on.
   void resume() noexcept { stop_.store(false); }
 
   [[nodiscard]] canopen::NodeId node() const noexcept { return config_.node; }
@@ -82,6 +105,16 @@ class DriveMaster {
   [[nodiscard]] std::uint16_t statusword() const noexcept { return statusword_; }
   [[nodiscard]] std::uint16_t last_controlword() const noexcept { return controlword_; }
   [[nodiscard]] DriveFault fault() const noexcept { return fault_; }
+  // A latched fault, or the drive in Fault / Fault reaction active (outside a reset's grace).
+  [[nodiscard]] bool faulted() const noexcept;
+  // Non-RT, only once the RT thread stopped calling this master: why it is faulted, e.g.
+  // "node 1: heartbeat lost (none for 0.58 s, limit 0.50 s)"; several causes joined by "; ";
+  // empty when not faulted.
+  [[nodiscard]] std::string fault_detail() const;
+  // The longest heartbeat silence the consumer saw since start() or the last reset, s.
+  [[nodiscard]] double heartbeat_silence_s() const noexcept { return silence_s_; }
+  // The NMT state of the last heartbeat (boot_up before the first).
+  [[nodiscard]] canopen::NmtState heartbeat_state() const noexcept { return nmt_state_; }
   [[nodiscard]] const canopen::Emcy& last_emcy() const noexcept { return emcy_; }
   [[nodiscard]] bool has_position() const noexcept { return position_seen_; }
   [[nodiscard]] double position_m() const noexcept { return position_m_; }
@@ -122,8 +155,10 @@ class DriveMaster {
   bool heartbeat_seen_ = false;
   bool operational_seen_ = false;  // a heartbeat said OPERATIONAL since start()
   int reset_pulse_ = 0;            // cycles left of the fault-reset bit
+  int reset_grace_ = 0;            // cycles left in which a Fault statusword is not a fault
+  double silence_s_ = 0.0;
+  canopen::NmtState nmt_state_ = canopen::NmtState::boot_up;
   std::atomic<bool> stop_{false};
-  std::atomic<bool> reset_requested_{false};
 };
 
 }  // namespace rig::socketcan

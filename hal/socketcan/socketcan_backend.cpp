@@ -69,6 +69,7 @@ SocketCanBackend::SocketCanBackend(SocketCanConfig config, canopen::CanBus* bus,
 }
 
 SetupResult SocketCanBackend::open() {
+  powered_ = false;
   if (bus_ == &socket_) {
     if (auto r = socket_.open(config_.interface); !r) return r;
   }
@@ -137,20 +138,22 @@ StepStatus SocketCanBackend::read(Sample& sample) noexcept {
       ch.mark(Signal::position,
               quiet_cycles_[i] >= config_.stale_cycles ? Fault::stale : Fault::none);
     }
-    if (d.fault() != DriveFault::none || d.state() == canopen::cia402::State::fault ||
-        d.state() == canopen::cia402::State::fault_reaction_active) {
-      ok = false;
-    }
+    if (d.faulted()) ok = false;
   }
   return ok ? StepStatus::ok : StepStatus::error;
 }
 
 StepStatus SocketCanBackend::write(const CommandSet& command) noexcept {
+  const bool power = command.station.hydraulics != Hydraulics::off;
+  if (power && !powered_) {
+    for (auto& d : drives_) d->resume();  // re-pressurised: a quick stop of safe() is over
+  }
+  powered_ = power;
   bool ok = !any_sync_ || bus_->send(sync_frame_);
   for (std::size_t i = 0; i < drives_.size(); ++i) {
     const double speed = command.ch[config_.drives[i].channel].drive_speed_radps;
     if (!std::isfinite(speed)) ok = false;
-    ok = drives_[i]->send_rpdo(std::isfinite(speed) ? speed : 0.0) && ok;
+    ok = drives_[i]->send_rpdo(std::isfinite(speed) ? speed : 0.0, power) && ok;
   }
   return ok ? StepStatus::ok : StepStatus::error;
 }
@@ -159,11 +162,17 @@ void SocketCanBackend::safe() noexcept {
   for (auto& d : drives_) d->quick_stop();
 }
 
-void SocketCanBackend::request_fault_reset() noexcept {
-  for (auto& d : drives_) {
-    d->request_fault_reset();
-    d->resume();
+void SocketCanBackend::reset_faults() noexcept {
+  for (auto& d : drives_) d->reset_fault();
+}
+
+std::string SocketCanBackend::fault_detail() const {
+  std::string out;
+  for (const auto& d : drives_) {
+    const std::string one = d->fault_detail();
+    if (!one.empty()) out += (out.empty() ? "" : "; ") + one;
   }
+  return out;
 }
 
 std::unique_ptr<hal::Backend> make_backend(config::Reader& r, std::size_t channels,

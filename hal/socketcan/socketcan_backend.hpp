@@ -8,8 +8,19 @@
 //        heartbeat_producer_ms: 20, sync: true}
 // read(): drains the bus (TPDOs, EMCY, heartbeats), fills channel.position_m from position
 // actual (stale when no fresh TPDO2 for position_stale_s) and marks every other signal
-// missing; error while any drive is faulted. write(): one SYNC, then one RPDO per drive with
-// drive_speed_radps. safe(): quick stop. close(): disable voltage.
+// missing; error while any drive is faulted (fault_detail() says why). write(): one SYNC, then
+// one RPDO per drive with drive_speed_radps. close(): disable voltage.
+//
+// The drive's power stage is its actuator's hydraulics: write() enables a drive (Operation
+// enabled) only while command.station.hydraulics is low or high, and otherwise holds it in
+// Ready to switch on (shutdown, zero speed). safe() quick-stops every drive, and the quick stop
+// holds through later writes, hydraulics or not, until write() sees the station's hydraulics go
+// from off to on -- the operator's next hydraulics_low after the station went SAFE (the station
+// is SAFE or FAULT, hydraulics off, after every safe() the loop makes). reset_faults() (the
+// operator's reset) clears the latched drive faults and pulses fault reset for a drive in Fault,
+// and enables nothing. So a run's drive sequence is: SAFE -> Ready to switch on; hydraulics
+// low -> Operation enabled; fault -> quick stop; reset -> Switch on disabled (quick stop held);
+// hydraulics low -> Operation enabled.
 
 #include <memory>
 #include <string>
@@ -50,10 +61,11 @@ class SocketCanBackend final : public hal::Backend {
   [[nodiscard]] StepStatus read(Sample& sample) noexcept override;
   [[nodiscard]] StepStatus write(const CommandSet& command) noexcept override;
   void safe() noexcept override;
+  void reset_faults() noexcept override;
+  // One line per faulted drive, "; "-separated: the latched cause, then any EMCY or Fault
+  // statusword the drive reported besides. Only after the loop thread was joined.
+  [[nodiscard]] std::string fault_detail() const override;
   [[nodiscard]] std::string_view name() const noexcept override { return "socketcan"; }
-
-  // Operator reset (non-RT or RT): clears latched drive faults and pulses fault reset.
-  void request_fault_reset() noexcept;
   [[nodiscard]] std::size_t drives() const noexcept { return drives_.size(); }
   [[nodiscard]] const DriveMaster& drive(std::size_t i) const noexcept { return *drives_[i]; }
 
@@ -69,6 +81,7 @@ class SocketCanBackend final : public hal::Backend {
   std::vector<std::uint64_t> quiet_cycles_;
   canopen::CanFrame sync_frame_{};
   bool any_sync_ = false;
+  bool powered_ = false;  // the station's hydraulics were on at the last write()
 };
 
 [[nodiscard]] std::unique_ptr<hal::Backend> make_backend(config::Reader& r, std::size_t channels,

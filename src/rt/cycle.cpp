@@ -80,9 +80,12 @@ void Cycle::apply(Command c) noexcept {
     case Command::stop:
       program_.stop();
       break;
+    case Command::reset:
+      // The station is SAFE now: the HAL clears its own latched faults, hydraulics stay off.
+      hal_.reset_faults();
+      break;
     case Command::hydraulics_off:
     case Command::hydraulics_high:
-    case Command::reset:
       break;
   }
 }

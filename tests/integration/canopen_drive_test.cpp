@@ -2,11 +2,13 @@
 // (hal/sim Cia402Drive) on the in-process bus, lock-stepped: the whole start-up (NMT, SDO
 // configuration and PDO mapping, mode check), the state machine walk to Operation Enabled,
 // speed commands reaching the motor through RPDO1, the position actual coming back in TPDO2,
-// quick stop on safe(), and a fault latched when the drive stops answering.
+// quick stop on safe(), a fault latched when the drive stops answering, and the operator's way
+// out of a drive fault: reset (fault-reset pulse, nothing enabled), then re-pressurise.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <numbers>
+#include <string>
 
 #include "canopen/in_process_bus.hpp"
 #include "canopen/nmt.hpp"
@@ -35,6 +37,7 @@ struct Rig {
   sim::Cia402Drive drive{drive_end, load, {}};
   socketcan::DriveMaster master{master_end, {}};
   double t_s = 0.0;
+  bool power = true;  // the station's hydraulics, which the drive's power stage follows
 
   // One 1 ms cycle as the backend runs it: drain, update, SYNC + RPDO, then the drive answers.
   void cycle(double speed_radps) {
@@ -42,7 +45,7 @@ struct Rig {
     while (master_end.receive(f)) master.handle(f);
     master.update(t_s);
     ASSERT_TRUE(master_end.send(canopen::encode_sync()));
-    ASSERT_TRUE(master.send_rpdo(speed_radps));
+    ASSERT_TRUE(master.send_rpdo(speed_radps, power));
     drive.step(1e-3);
     t_s += 1e-3;
   }
@@ -101,6 +104,55 @@ TEST(CanopenDrive, SilentDriveIsAHeartbeatFaultWithinTheConsumerTime) {
   EXPECT_EQ(rig.master.fault(), socketcan::DriveFault::heartbeat_lost);
   // Consumer 100 ms after the last heartbeat (producer 20 ms).
   EXPECT_LE(cycles, 125);
+}
+
+TEST(CanopenDrive, DriveFaultIsExplainedResetWithoutEnablingAndEnabledAgainOnRepressurising) {
+  Rig rig;
+  ASSERT_TRUE(rig.start());
+  for (int k = 0; k < 50 && !rig.master.operation_enabled(); ++k) rig.cycle(0.0);
+  ASSERT_TRUE(rig.master.operation_enabled());
+  for (int k = 0; k < 100; ++k) rig.cycle(50.0);
+
+  rig.drive.inject_fault(0x4310, canopen::error_register::kTemperature);
+  // The loop's reaction: safe() (quick stop), the station FAULT with its hydraulics off.
+  for (int k = 0; k < 3; ++k) rig.cycle(50.0);
+  rig.master.quick_stop();
+  rig.power = false;
+  for (int k = 0; k < 500 && rig.drive.state() != State::fault; ++k) rig.cycle(50.0);
+  ASSERT_EQ(rig.drive.state(), State::fault);
+  rig.cycle(0.0);
+  rig.cycle(0.0);
+  EXPECT_EQ(rig.master.fault(), socketcan::DriveFault::emergency);
+  // Register: temperature (0x08) plus the generic bit (0x01) every error sets. Statusword of
+  // Fault: bit 3, plus bit 9 (remote) the drive always shows.
+  EXPECT_EQ(rig.master.fault_detail(),
+            "node 1: EMCY 0x4310 (register 0x09): excess temperature drive; "
+            "node 1: drive in Fault (statusword 0x0208)");
+
+  rig.master.reset_fault();
+  for (int k = 0; k < 200; ++k) {
+    rig.cycle(50.0);
+    ASSERT_FALSE(rig.master.faulted()) << "cycle " << k << " after the reset";
+    ASSERT_NE(rig.drive.state(), State::operation_enabled) << "cycle " << k;
+  }
+  EXPECT_EQ(rig.drive.state(), State::switch_on_disabled);
+  EXPECT_EQ(rig.master.fault_detail(), "");
+
+  rig.master.resume();  // hydraulics off -> on
+  rig.power = true;
+  for (int k = 0; k < 50 && !rig.master.operation_enabled(); ++k) rig.cycle(0.0);
+  EXPECT_TRUE(rig.master.operation_enabled());
+  EXPECT_EQ(rig.drive.state(), State::operation_enabled);
+}
+
+TEST(CanopenDrive, PowerOffHoldsTheDriveInReadyToSwitchOn) {
+  Rig rig;
+  ASSERT_TRUE(rig.start());
+  rig.power = false;
+  for (int k = 0; k < 100; ++k) rig.cycle(50.0);
+  EXPECT_EQ(rig.drive.state(), State::ready_to_switch_on);
+  EXPECT_EQ(rig.master.last_controlword(), 0x06);
+  EXPECT_LT(std::abs(rig.load.motor().speed_radps()), 1e-9) << "no torque while powered off";
 }
 
 }  // namespace

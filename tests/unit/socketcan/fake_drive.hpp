@@ -74,6 +74,7 @@ class FakeDrive {
   bool heartbeats = true;
   bool answer_sdo = true;
   bool mode_supported = true;
+  bool accept_fault_reset = true;  // false: the cause persists, the drive stays in Fault
   std::map<std::uint32_t, std::uint32_t> abort_on_write;  // key -> abort code
   std::vector<std::pair<co::Multiplexer, std::vector<std::uint8_t>>> writes;
   std::vector<std::uint16_t> controlwords;  // every RPDO's controlword
@@ -149,7 +150,7 @@ class FakeDrive {
     if (state_ == State::fault) {
       if (edge) {
         ++fault_reset_edges;
-        state_ = State::switch_on_disabled;
+        if (accept_fault_reset) state_ = State::switch_on_disabled;
       }
       return;
     }

@@ -38,6 +38,8 @@ struct Rig {
     e.drive.position_counts_per_m = 1.0e6;
     return {"vcan0", {e}};
   }
+  // The station's hydraulics, which the backend's drives follow (off: Ready to switch on).
+  Hydraulics hydraulics = Hydraulics::off;
   // One loop cycle of 1 ms: the drive answers what it received, then read, then write.
   StepStatus cycle(SocketCanBackend& b, Sample& s, double speed = 0.0) {
     t += 1e-3;
@@ -46,6 +48,7 @@ struct Rig {
     const StepStatus r = b.read(s);
     CommandSet c;
     c.ch[0].drive_speed_radps = speed;
+    c.station.hydraulics = hydraulics;
     const StepStatus w = b.write(c);
     return r == StepStatus::ok && w == StepStatus::ok ? StepStatus::ok : StepStatus::error;
   }
@@ -171,7 +174,22 @@ struct Running : ::testing::Test {
   Sample s;
   void SetUp() override {
     ASSERT_TRUE(backend.open());
+    rig.hydraulics = Hydraulics::low;  // the station pressurised: the drive may be enabled
     for (int i = 0; i < 10; ++i) (void)rig.cycle(backend, s);
+  }
+  // Cycles until the drive reports `state` (at most `limit`); the number taken.
+  int cycles_until(State state, int limit = 50) {
+    int n = 0;
+    while (rig.drive.state_ != state && n < limit) {
+      (void)rig.cycle(backend, s);
+      ++n;
+    }
+    return n;
+  }
+  // The loop's reaction to a fault: safe(), then the station (FAULT) writes hydraulics off.
+  void trip() {
+    backend.safe();
+    rig.hydraulics = Hydraulics::off;
   }
 };
 
@@ -246,6 +264,8 @@ TEST_F(Running, EmergencyIsAFaultWithItsCodeStored) {
 
 TEST_F(Running, FaultIsResetOnlyWhenTheOperatorAsks) {
   rig.drive.inject_fault(0);
+  (void)rig.cycle(backend, s);
+  trip();
   for (int i = 0; i < 200; ++i) (void)rig.cycle(backend, s);
   EXPECT_EQ(rig.drive.state_, State::fault);
   EXPECT_EQ(rig.drive.fault_reset_edges, 0);
@@ -253,11 +273,11 @@ TEST_F(Running, FaultIsResetOnlyWhenTheOperatorAsks) {
        ++i) {
     EXPECT_EQ(rig.drive.controlwords[i] & 0x80, 0);
   }
-  backend.request_fault_reset();
-  for (int i = 0; i < 20; ++i) (void)rig.cycle(backend, s);
+  backend.reset_faults();
+  for (int i = 0; i < 20; ++i) EXPECT_EQ(rig.cycle(backend, s), StepStatus::ok) << "cycle " << i;
   EXPECT_EQ(rig.drive.fault_reset_edges, 1);
-  EXPECT_EQ(rig.drive.state_, State::operation_enabled);
-  EXPECT_EQ(rig.cycle(backend, s), StepStatus::ok);
+  // Out of Fault, but the reset enables nothing: the station's hydraulics are still off.
+  EXPECT_EQ(rig.drive.state_, State::switch_on_disabled);
 }
 
 TEST_F(Running, SafeSendsQuickStopWithZeroSpeedAndHoldsIt) {
@@ -267,14 +287,168 @@ TEST_F(Running, SafeSendsQuickStopWithZeroSpeedAndHoldsIt) {
   EXPECT_EQ(rig.drive.controlwords.back(), 0x02);
   EXPECT_EQ(rig.drive.target_velocities.back(), 0);
   EXPECT_EQ(rig.drive.state_, State::quick_stop_active);
-  (void)rig.cycle(backend, s, 50.0);
-  (void)rig.cycle(backend, s, 50.0);
-  EXPECT_EQ(rig.drive.controlwords.back(), 0x02);
-  EXPECT_EQ(rig.drive.target_velocities.back(), 0);
+  // Still pressurised: the quick stop is final all the same, whatever speed is asked for.
+  const std::size_t from = rig.drive.controlwords.size();
+  for (int i = 0; i < 200; ++i) (void)rig.cycle(backend, s, 50.0);
+  rig.drive.step(rig.t);
+  for (std::size_t i = from; i < rig.drive.controlwords.size(); ++i) {
+    ASSERT_EQ(rig.drive.controlwords[i], 0x02) << "RPDO " << i;
+    ASSERT_EQ(rig.drive.target_velocities[i], 0) << "RPDO " << i;
+  }
+  EXPECT_EQ(rig.drive.state_, State::quick_stop_active);
   backend.close();
   rig.drive.step(rig.t);
   EXPECT_EQ(rig.drive.controlwords.back(), 0x00);
   EXPECT_EQ(rig.drive.state_, State::switch_on_disabled);
+}
+
+TEST_F(Running, QuickStopEndsOnlyWhenTheHydraulicsGoFromOffToOn) {
+  backend.safe();
+  for (int i = 0; i < 20; ++i) (void)rig.cycle(backend, s, 50.0);
+  ASSERT_EQ(rig.drive.state_, State::quick_stop_active);
+  rig.hydraulics = Hydraulics::high;  // on -> on: no transition
+  for (int i = 0; i < 20; ++i) (void)rig.cycle(backend, s, 50.0);
+  EXPECT_EQ(rig.drive.state_, State::quick_stop_active);
+  rig.hydraulics = Hydraulics::off;
+  for (int i = 0; i < 20; ++i) (void)rig.cycle(backend, s, 50.0);
+  EXPECT_NE(rig.drive.state_, State::operation_enabled);
+  EXPECT_EQ(rig.drive.target_velocities.back(), 0);
+  rig.hydraulics = Hydraulics::low;
+  // Quick stop active -> switch on disabled (0x00) -> ready (0x06) -> switched on (0x07) ->
+  // operation enabled (0x0F): each step an RPDO and a TPDO round trip of about two cycles.
+  EXPECT_LT(cycles_until(State::operation_enabled), 15);
+  ASSERT_EQ(rig.drive.state_, State::operation_enabled);
+  (void)rig.cycle(backend, s, 50.0);
+  (void)rig.cycle(backend, s, 50.0);
+  EXPECT_EQ(rig.drive.controlwords.back(), 0x0F);
+  EXPECT_EQ(rig.drive.target_velocities.back(),
+            static_cast<std::int32_t>(std::lround(50.0 * 60.0 / (2 * std::numbers::pi))));
+}
+
+TEST_F(Running, HydraulicsOffShutsTheDriveDownToReadyToSwitchOn) {
+  rig.hydraulics = Hydraulics::off;
+  rig.drive.step(rig.t);  // takes the last RPDO sent with the hydraulics on
+  const std::size_t from = rig.drive.controlwords.size();
+  for (int i = 0; i < 20; ++i) (void)rig.cycle(backend, s, 50.0);
+  rig.drive.step(rig.t);
+  for (std::size_t i = from; i < rig.drive.controlwords.size(); ++i) {
+    ASSERT_EQ(rig.drive.controlwords[i], 0x06) << "RPDO " << i;
+    ASSERT_EQ(rig.drive.target_velocities[i], 0) << "RPDO " << i;
+  }
+  EXPECT_EQ(rig.drive.state_, State::ready_to_switch_on);
+  EXPECT_EQ(rig.cycle(backend, s), StepStatus::ok) << "powered off is not a fault";
+  rig.hydraulics = Hydraulics::low;
+  EXPECT_LT(cycles_until(State::operation_enabled), 10);
+}
+
+TEST(DriveMaster, AStationThatNeverPressurisesLeavesTheDriveReadyToSwitchOn) {
+  Rig rig;
+  SocketCanBackend b(rig.config(), &rig.master, rig.waiter);
+  ASSERT_TRUE(b.open());
+  Sample s;
+  for (int i = 0; i < 50; ++i) ASSERT_EQ(rig.cycle(b, s, 50.0), StepStatus::ok);
+  ASSERT_FALSE(rig.drive.controlwords.empty());
+  for (const auto c : rig.drive.controlwords) EXPECT_EQ(c, 0x06);
+  for (const auto v : rig.drive.target_velocities) EXPECT_EQ(v, 0);
+  EXPECT_EQ(rig.drive.state_, State::ready_to_switch_on);
+}
+
+TEST_F(Running, ResetClearsALostHeartbeatPulsesFaultResetAndEnablesOnlyAfterRepressurising) {
+  rig.drive.heartbeats = false;
+  int n = 0;
+  while (backend.drive(0).fault() != DriveFault::heartbeat_lost && n < 500) {
+    (void)rig.cycle(backend, s);
+    ++n;
+  }
+  ASSERT_EQ(backend.drive(0).fault(), DriveFault::heartbeat_lost);
+  trip();
+  rig.drive.inject_fault(0);  // and the drive went to Fault as well
+  for (int i = 0; i < 20; ++i) EXPECT_EQ(rig.cycle(backend, s), StepStatus::error);
+  rig.drive.heartbeats = true;  // the node is back, but the latch holds until the reset
+  for (int i = 0; i < 50; ++i) EXPECT_EQ(rig.cycle(backend, s), StepStatus::error);
+  ASSERT_EQ(backend.drive(0).fault(), DriveFault::heartbeat_lost);
+  ASSERT_EQ(rig.drive.state_, State::fault);
+  rig.drive.step(rig.t);  // the drive has seen every RPDO so far
+  const std::size_t before = rig.drive.controlwords.size();
+  EXPECT_EQ(rig.drive.controlwords.back() & 0x80, 0);
+
+  backend.reset_faults();
+  EXPECT_EQ(rig.cycle(backend, s), StepStatus::ok);
+  EXPECT_EQ(backend.drive(0).fault(), DriveFault::none);
+  rig.drive.step(rig.t);
+  EXPECT_EQ(rig.drive.controlwords.at(before), 0x80) << "the RPDO after the reset: the edge";
+  for (int i = 0; i < 100; ++i) EXPECT_EQ(rig.cycle(backend, s), StepStatus::ok);
+  EXPECT_EQ(rig.drive.fault_reset_edges, 1);
+  EXPECT_EQ(rig.drive.state_, State::switch_on_disabled);
+  for (std::size_t i = before; i < rig.drive.controlwords.size(); ++i) {
+    EXPECT_NE(rig.drive.controlwords[i] & 0x0F, 0x0F) << "enable operation in RPDO " << i;
+  }
+  rig.hydraulics = Hydraulics::low;  // the operator's hydraulics_low after SAFE
+  EXPECT_LT(cycles_until(State::operation_enabled), 10);
+}
+
+TEST_F(Running, ADriveThatStaysInFaultAfterTheResetIsFaultedAgain) {
+  rig.drive.inject_fault(0);
+  rig.drive.accept_fault_reset = false;
+  (void)rig.cycle(backend, s);
+  (void)rig.cycle(backend, s);
+  trip();
+  backend.reset_faults();
+  int ok = 0;
+  while (rig.cycle(backend, s) == StepStatus::ok && ok < 100) ++ok;
+  EXPECT_EQ(rig.drive.fault_reset_edges, 1);
+  // Given the reset's grace, no more: the drive answered with Fault, so it is faulted.
+  EXPECT_GE(ok, kResetPulseCycles);
+  EXPECT_LE(ok, kResetGraceCycles);
+  EXPECT_NE(backend.fault_detail().find("drive in Fault"), std::string::npos);
+}
+
+// The number after `prefix` in `text`, NaN when absent.
+double number_after(const std::string& text, const std::string& prefix) {
+  const auto at = text.find(prefix);
+  if (at == std::string::npos) return std::nan("");
+  return std::stod(text.substr(at + prefix.size()));
+}
+
+TEST_F(Running, FaultDetailSaysHowLongTheHeartbeatWasSilent) {
+  EXPECT_EQ(backend.fault_detail(), "");
+  rig.drive.heartbeats = false;
+  const double t_off = rig.t;
+  for (int i = 0; i < 300; ++i) (void)rig.cycle(backend, s);
+  const double t_end = rig.t;
+  const std::string d = backend.fault_detail();
+  EXPECT_EQ(d.rfind("node 1: heartbeat lost (none for ", 0), 0u) << d;
+  EXPECT_NE(d.find(", limit 0.10 s)"), std::string::npos) << d;
+  // The last heartbeat came at most one producer period (20 ms) before the drive fell silent.
+  const double silence = number_after(d, "none for ");
+  EXPECT_GE(silence, t_end - t_off - 0.005) << d;
+  EXPECT_LE(silence, t_end - t_off + 0.020 + 0.005) << d;
+}
+
+TEST_F(Running, FaultDetailNamesTheEmergencyItsRegisterAndTheFaultState) {
+  rig.drive.inject_fault(0x2310);  // register generic | current = 0x03
+  (void)rig.cycle(backend, s);
+  (void)rig.cycle(backend, s);
+  // Statusword of Fault: bit 3 (fault) plus bit 4 (voltage enabled) the drive adds.
+  EXPECT_EQ(backend.fault_detail(),
+            "node 1: EMCY 0x2310 (register 0x03): continuous over-current; "
+            "node 1: drive in Fault (statusword 0x0018)");
+}
+
+TEST_F(Running, FaultDetailOfADriveFaultWithoutEmergency) {
+  rig.drive.inject_fault(0);
+  (void)rig.cycle(backend, s);
+  (void)rig.cycle(backend, s);
+  EXPECT_EQ(backend.fault_detail(), "node 1: drive in Fault (statusword 0x0018)");
+}
+
+TEST_F(Running, FaultDetailOfANodeThatLeftOperational) {
+  // Only after an OPERATIONAL heartbeat (producer 20 ms) does a pre-operational one count.
+  for (int i = 0; i < 30; ++i) (void)rig.cycle(backend, s);
+  ASSERT_TRUE(rig.master.send(co::encode_nmt(co::NmtCommand::enter_pre_operational, 1)));
+  for (int i = 0; i < 50; ++i) (void)rig.cycle(backend, s);
+  EXPECT_EQ(backend.drive(0).fault(), DriveFault::not_operational);
+  EXPECT_EQ(backend.fault_detail(), "node 1: left OPERATIONAL (heartbeat state pre-operational)");
 }
 
 TEST_F(Running, CyclesAllocateNothing) {
