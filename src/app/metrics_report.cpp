@@ -23,7 +23,7 @@ telemetry::RunReport make_report(const RunResult& r, const RigSetup& setup) {
   }
   if (r.trip.code != safety::FaultCode::none) {
     report.faults.push_back(
-        {r.trip.t_s, std::string(safety::code_name(r.trip.code)), describe_trip(r)});
+        {r.trip.t_s, std::string(safety::code_name(r.trip.code)), describe_trip(r), r.hal_detail});
   }
   report.info = {{"config", setup.source},
                  {"backend", std::string(setup.backend->name())},

@@ -178,6 +178,8 @@ RunResult run_rig(RigSetup& setup, const ProgressFn& progress, const WarnFn& war
   rt_thread.join();
   g_active.store(nullptr);
   monitor.stop();
+  // Before close(): the backend's account of the loop's last cycles, nothing of the shut-down.
+  result.hal_detail = setup.backend->fault_detail();
   dump_flight_recording();
   event_writer.stop();
   writer.stop();

@@ -33,7 +33,11 @@ struct RunResult {
   std::vector<std::string> warnings;
   std::vector<ChannelResult> channels;
   rt::LoopStats stats;
-  safety::Trip trip;        // code none = clean run
+  safety::Trip trip;  // code none = clean run
+  // The backend's own account of its failure (Backend::fault_detail(), read after the loop
+  // thread joined), e.g. "node 1: heartbeat lost (none for 0.58 s, limit 0.50 s)"; empty when
+  // it has none.
+  std::string hal_detail;
   double duration_s = 0.0;  // test time covered (s since arm)
   std::uint64_t records_written = 0;
   std::uint64_t dropped_records = 0;

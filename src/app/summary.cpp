@@ -71,6 +71,10 @@ std::string summary_text(const RunResult& r, const RigSetup& setup) {
                indications, std::string(safety::name(r.final_state)).c_str());
   } else {
     s += format("FAULT at t = %.4f s: %s; outputs safe\n", r.trip.t_s, describe_trip(r).c_str());
+    // The backend's reason, which the trip's code ("HAL read failed") cannot carry.
+    if (!r.hal_detail.empty()) {
+      s += "  " + std::string(setup.backend->name()) + ": " + r.hal_detail + "\n";
+    }
   }
   s += "telemetry: " + r.telemetry_csv.string() + "\nmetrics:   " + r.metrics_json.string() +
        "\nevents:    " + r.events_jsonl.string() + "\n";

@@ -62,6 +62,7 @@ std::string to_json(const RunReport& r) {
   j.key("faults").begin_array();
   for (const auto& f : r.faults) {
     j.begin_object().field("t_s", f.t_s).field("code", f.code).field("message", f.message);
+    if (!f.detail.empty()) j.field("detail", f.detail);
     j.end_object();
   }
   j.end_array();

@@ -10,7 +10,8 @@
 //   "latency_us": {"count", "p50", "p99", "p99_9", "max", "mean"}, "compute_us": {same},
 //   "channels": [{"name", "controller", "unit", "samples", "non_finite", "pe", "rmse",
 //                 "mean_abs", "std_abs", "t_pe_s"}, ...],
-//   "faults": [{"t_s", "code", "message"}, ...],
+//   "faults": [{"t_s", "code", "message", "detail"}, ...],  <- "detail" only when the backend
+//                                             said why it failed (Backend::fault_detail())
 //   "info": {"key": "value", ...}             <- free-form (config hash, versions)
 // }
 // Numbers that are NaN or infinite (no sample in the window, an unbounded window end) are null.
@@ -46,9 +47,15 @@ struct ChannelReport {
 };
 
 struct FaultReport {
+  // Not an aggregate, so that {t_s, code, message} without a detail stays warning-free.
+  FaultReport() = default;
+  FaultReport(double t, std::string c, std::string m, std::string d = {})
+      : t_s(t), code(std::move(c)), message(std::move(m)), detail(std::move(d)) {}
+
   double t_s = 0.0;
   std::string code;  // the fault code's name, e.g. "force_limit"
   std::string message;
+  std::string detail;  // the backend's reason (RunResult::hal_detail); not written when empty
 };
 
 struct RunReport {
