@@ -18,10 +18,11 @@ const std::string kModel =
     "  valve_coefficient_cm3_per_s_mA_sqrtMPa: 2.75\n  rated_current_mA: 62\n"
     "  supply_Pa: 13.85e6\n  return_Pa: 0.101e6\n";
 
-void step_controller(benchmark::State& state, const std::string& yaml) {
+void step_controller(benchmark::State& state, const std::string& yaml,
+                     const rig::control::ChannelContext& channel = {}) {
   auto doc = rig::config::load_text(yaml, "bench.yaml", {});
   auto r = doc.root->child("controller");
-  auto c = rig::control::make(r, {});
+  auto c = rig::control::make(r, channel);
   if (!c) {
     state.SkipWithError(rig::config::report(*doc.context).c_str());
     return;
@@ -32,12 +33,16 @@ void step_controller(benchmark::State& state, const std::string& yaml) {
   rig::ChannelReference ref;
   c->reset(y);
   rig::ChannelCommand out;
+  const bool position = channel.controlled == rig::ControlledVariable::position;
   double t = 0.0;
   for (auto _ : state) {
     // Vary the state so no branch is predicted for free.
     y.position_m = 1e-4 * std::sin(50.0 * t);
     y.velocity_mps = 5e-3 * std::cos(50.0 * t);
-    ref.target = {1000.0 + 500.0 * std::sin(30.0 * t), 1.5e4 * std::cos(30.0 * t), 0.0, 0.0};
+    ref.target = position ? rig::Derivatives{0.05 * std::sin(3.0 * t), 0.15 * std::cos(3.0 * t),
+                                             -0.45 * std::sin(3.0 * t), 0.0}
+                          : rig::Derivatives{1000.0 + 500.0 * std::sin(30.0 * t),
+                                             1.5e4 * std::cos(30.0 * t), 0.0, 0.0};
     const rig::control::StepInput in{y, ref, t, 1e-3};
     benchmark::DoNotOptimize(c->step(in, out));
     benchmark::DoNotOptimize(out.valve_V);
@@ -76,6 +81,34 @@ void BM_Arc_Step(benchmark::State& state) {
                   "  theta0: [4e-7, 5e-6, 15, 4e-4]\n");
 }
 
+// Paper 002's position controllers of a pump-controlled EHA (the command is a motor speed), with
+// config/scenarios/paper002-case2.yaml's gains; the state is swept like the force controllers'.
+rig::control::ChannelContext pump_position_channel() {
+  rig::control::ChannelContext c;
+  c.controlled = rig::ControlledVariable::position;
+  c.actuator = rig::Actuator::drive;
+  c.drive_speed_limit_radps = 314.16;
+  return c;
+}
+
+void BM_AdaptiveBackstepping_Step(benchmark::State& state) {
+  step_controller(state,
+                  "controller:\n  type: adaptive_backstepping\n  k1: 80\n  k3: 1000\n  k4: 5\n"
+                  "  H_mps2: 5\n  delta_mps: 0.03\n  Tg: [1.0e-3, 1.0e-3, 1.0e-3]\n  Th1: 0.1\n"
+                  "  Th2: [0, 10, 1.0e-3, 1.0e-4, 1.0e-3]\n"
+                  "  model: {area_a_m2: 1.9635e-3, area_b_m2: 1.3477e-3, volume_a_m3: 3.945e-4, "
+                  "volume_b_m3: 3.022e-4, bulk_modulus_Pa: 7.0e8, mass_kg: 50, "
+                  "leakage_m3_per_s_Pa: 1.9e-12, displacement_m3_per_rad: 1.5915e-6}\n",
+                  pump_position_channel());
+}
+void BM_FuzzyPid_Step(benchmark::State& state) {
+  step_controller(state,
+                  "controller:\n  type: fuzzy_pid\n  kp: 6545.0\n  ki: 1309.0\n  kd: 261.8\n"
+                  "  e_scale: 1000\n  de_scale: 10\n  dkp_scale: 4000\n  dki_scale: 400\n"
+                  "  dkd_scale: 87.27\n  derivative_filter_Hz: 30\n",
+                  pump_position_channel());
+}
+
 }  // namespace
 
 // Paper 003's adaptive NN with sec. 4.1's sizes (2-, 7- and 9-input networks, one neuron each).
@@ -109,4 +142,6 @@ BENCHMARK(BM_Tvcrc_Step);
 BENCHMARK(BM_AdaptiveNn_Step);
 BENCHMARK(BM_Aprise_Step);
 BENCHMARK(BM_Arc_Step);
+BENCHMARK(BM_AdaptiveBackstepping_Step);
+BENCHMARK(BM_FuzzyPid_Step);
 BENCHMARK_MAIN();
