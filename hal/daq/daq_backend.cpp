@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <cstdio>
 
 namespace rig::daq {
 namespace {
@@ -102,6 +103,10 @@ std::pair<LineRef, LineRef> DaqBackend::add_loopback(std::size_t out_device,
 // missing A/D card cannot leave the valve D/A holding its last value (rigd safe-outputs relies
 // on it). Each failure is reported, one per line.
 SetupResult DaqBackend::open() {
+  failures_ = {};
+  non_finite_valve_ = {};
+  reads_ = 0;
+  writes_ = 0;
   std::string errors;
   for (std::size_t d = 0; d < config_.devices.size(); ++d) {
     auto& e = config_.devices[d];
@@ -136,10 +141,12 @@ void DaqBackend::safe() noexcept {
 }
 
 StepStatus DaqBackend::read(Sample& sample) noexcept {
+  ++reads_;
   bool ok = true;
   for (std::size_t d = 0; d < config_.devices.size(); ++d) {
     read_ok_[d] = config_.devices[d].device->read(in_[d]) == StepStatus::ok;
     ok = ok && read_ok_[d];
+    if (!read_ok_[d]) ++failures_[d].reads;
   }
   for (std::size_t c = 0; c < config_.channels.size() && c < kMaxChannels; ++c) {
     auto& y = sample.ch[c];
@@ -177,6 +184,7 @@ StepStatus DaqBackend::read(Sample& sample) noexcept {
 }
 
 StepStatus DaqBackend::write(const CommandSet& command) noexcept {
+  ++writes_;
   bool ok = true;
   for (std::size_t c = 0; c < config_.channels.size() && c < kMaxChannels; ++c) {
     const auto& v = config_.channels[c].valve;
@@ -184,6 +192,7 @@ StepStatus DaqBackend::write(const CommandSet& command) noexcept {
     const double u = command.ch[c].valve_V;
     const bool finite = std::isfinite(u);
     ok = ok && finite;
+    if (!finite) ++non_finite_valve_[c];
     out_[v.ref->device].value[v.ref->line] =
         finite ? std::clamp(u + v.null_V, v.min_V, v.max_V) : v.null_V;
   }
@@ -196,9 +205,43 @@ StepStatus DaqBackend::write(const CommandSet& command) noexcept {
   drive(st.high_pressure, h == Hydraulics::high);
   drive(st.watchdog, command.station.watchdog_toggle);
   for (std::size_t d = 0; d < config_.devices.size(); ++d) {
-    ok = config_.devices[d].device->write(out_[d]) == StepStatus::ok && ok;
+    const bool written = config_.devices[d].device->write(out_[d]) == StepStatus::ok;
+    if (!written) ++failures_[d].writes;
+    ok = written && ok;
   }
   return ok ? StepStatus::ok : StepStatus::error;
+}
+
+std::string DaqBackend::fault_detail() const {
+  std::string out;
+  char buf[160];
+  const auto add = [&out](const std::string& part) { out += (out.empty() ? "" : "; ") + part; };
+  for (std::size_t d = 0; d < config_.devices.size(); ++d) {
+    const Failures& f = failures_[d];
+    if (f.reads == 0 && f.writes == 0) continue;
+    std::string part =
+        "device " + config_.devices[d].name + " (" + config_.devices[d].driver + "):";
+    if (f.reads > 0) {
+      std::snprintf(buf, sizeof buf, " %llu of %llu reads failed",
+                    static_cast<unsigned long long>(f.reads),
+                    static_cast<unsigned long long>(reads_));
+      part += buf;
+    }
+    if (f.writes > 0) {
+      std::snprintf(buf, sizeof buf, "%s %llu of %llu writes failed", f.reads > 0 ? "," : "",
+                    static_cast<unsigned long long>(f.writes),
+                    static_cast<unsigned long long>(writes_));
+      part += buf;
+    }
+    add(part);
+  }
+  for (std::size_t c = 0; c < config_.channels.size() && c < kMaxChannels; ++c) {
+    if (non_finite_valve_[c] == 0) continue;
+    std::snprintf(buf, sizeof buf, "channel %zu: %llu non-finite valve command(s), written at null",
+                  c, static_cast<unsigned long long>(non_finite_valve_[c]));
+    add(buf);
+  }
+  return out;
 }
 
 std::vector<LineReading> DaqBackend::probe() {

@@ -63,6 +63,9 @@ class DaqBackend final : public hal::Backend {
   // written at its null).
   [[nodiscard]] StepStatus write(const CommandSet& command) noexcept override;
   void safe() noexcept override;
+  // Which device failed and how often since open(), e.g. "device io (fake): 3 of 1200 reads
+  // failed; channel 0: 1 non-finite valve command(s), written at null". After the loop joined.
+  [[nodiscard]] std::string fault_detail() const override;
   [[nodiscard]] std::string_view name() const noexcept override { return "daq"; }
 
   // Commissioning (rigd hwcheck), non-RT, after open().
@@ -98,6 +101,15 @@ class DaqBackend final : public hal::Backend {
   std::vector<hal::daq::OutputFrame> out_;
   std::vector<hal::daq::OutputFrame> safe_out_;
   std::array<bool, kMaxDevices> read_ok_{};
+  // Failures since open(), for fault_detail() (RT thread only).
+  struct Failures {
+    std::uint64_t reads = 0;
+    std::uint64_t writes = 0;
+  };
+  std::array<Failures, kMaxDevices> failures_{};
+  std::uint64_t reads_ = 0;  // read() and write() calls since open()
+  std::uint64_t writes_ = 0;
+  std::array<std::uint64_t, kMaxChannels> non_finite_valve_{};
   std::array<std::atomic<bool>, kMaxDevices> open_{};  // safe() may read it from any thread
 };
 
