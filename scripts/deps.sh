@@ -1,7 +1,10 @@
 #!/usr/bin/env bash
 # Installs rigd's build and test dependencies from Debian 12's packages (clang with its libFuzzer
 # and sanitizer runtimes for scripts/fuzz.sh; comedilib for hal/comedi; qemu, busybox and the
-# tools the VM tests put in their guest, scripts/vm). Works as root and, for other users, through sudo.
+# tools the VM tests put in their guest, scripts/vm; libmatio for MAT telemetry; matplotlib for
+# rigd plot; jsonschema for checking the shipped YAML against config/rigd.schema.json;
+# systemd-analyze for the unit's tests; dpkg-dev for CPack's .deb). Works as root and, for other
+# users, through sudo.
 # Skips apt-get entirely when everything is already installed.
 set -euo pipefail
 
@@ -13,6 +16,8 @@ packages=(
   clang libclang-rt-14-dev
   libcomedi-dev libcomedi0
   qemu-system-x86 busybox-static cpio kmod iproute2 can-utils python3
+  libmatio-dev python3-matplotlib python3-yaml python3-jsonschema
+  systemd dpkg-dev file
 )
 
 missing=()
