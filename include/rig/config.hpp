@@ -19,6 +19,10 @@
 
 namespace rig::config {
 
+class SchemaRecorder;  // rig/config_schema.hpp
+struct SchemaObject;
+struct SchemaDecl;
+
 struct Error {
   std::string where;  // "file:line:column", or "--set key=value" for a command-line override
   std::string key;    // dotted key path, e.g. channels[0].controller.kp
@@ -72,6 +76,8 @@ struct LoadContext {
   std::vector<Error> errors;
   std::vector<OverrideOrigin> overrides;
   std::vector<DeferredOverride> deferred;
+  // Set while a config::RecordingScope is alive: every declaration is recorded as JSON Schema.
+  std::shared_ptr<SchemaRecorder> recorder;
 };
 
 // After reading: an override into a key that named no included file reached nothing. Reports
@@ -153,6 +159,11 @@ class Reader {
   // file:line:column of a node at `dotted_path`, honouring overrides.
   std::string locate(const std::string& path, const YAML::Mark& mark) const;
   void fail(std::string_view key, std::string message);
+  // Recording mode (rig/config_schema.hpp): no-ops unless the load has a SchemaRecorder.
+  void record(SchemaDecl decl);
+  [[nodiscard]] SchemaDecl declaration(std::string_view key, bool required) const;
+  void record_child(Reader& child, std::string_view key) const;
+  Reader open_child(std::string_view key, bool required);  // required: for the schema only
 
   YAML::Node node_;
   std::string file_;
@@ -162,6 +173,7 @@ class Reader {
   // A reader of a map that is missing or could not be loaded: its problem is already reported
   // once, so it and its children stay silent instead of listing every key inside as missing.
   bool silent_ = false;
+  std::shared_ptr<SchemaObject> record_;  // this map's record, when recording
 };
 
 // A parsed YAML document with overrides applied, ready for reading.

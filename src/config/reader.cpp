@@ -9,6 +9,7 @@
 #include <unordered_map>
 
 #include "rig/config.hpp"
+#include "rig/config_schema.hpp"
 
 namespace rig::config {
 
@@ -105,7 +106,25 @@ Reader::Reader(YAML::Node node, std::string file, std::string path,
     : node_(std::move(node)),
       file_(std::move(file)),
       path_(std::move(path)),
-      ctx_(std::move(ctx)) {}
+      ctx_(std::move(ctx)) {
+  if (ctx_ && ctx_->recorder && path_.empty()) record_ = ctx_->recorder->begin_document(file_);
+}
+
+SchemaDecl Reader::declaration(std::string_view key, bool required) const {
+  SchemaDecl d;
+  d.key = std::string(key);
+  d.required = required;
+  d.present = has(key);
+  return d;
+}
+
+void Reader::record(SchemaDecl decl) {
+  if (record_) record_->declare(std::move(decl));
+}
+
+void Reader::record_child(Reader& child, std::string_view key) const {
+  if (record_) child.record_ = record_->add_child(key, child.path_);
+}
 
 std::string Reader::key_path(std::string_view key) const {
   if (path_.empty()) return std::string(key);
@@ -146,6 +165,8 @@ std::string Reader::locate_key(std::string_view key) const {
 }
 
 void Reader::fail(std::string_view key, std::string message) {
+  // Recorded even when silent: a discriminator that failed marks its map as no schema branch.
+  if (record_) record_->errored.emplace_back(key);
   if (silent_) return;
   ctx_->errors.push_back({where(key), key_path(key), std::move(message)});
 }
@@ -178,6 +199,13 @@ bool Reader::is_map(std::string_view key) const {
 }
 
 double Reader::number(std::string_view key, Range range, std::optional<double> fallback) {
+  if (record_) {
+    auto d = declaration(key, !fallback);
+    d.kind = SchemaKind::number;
+    d.range = range;
+    if (fallback) d.fallback = Json(*fallback);
+    record(std::move(d));
+  }
   const auto found = value(key, !fallback);
   if (!found) return fallback.value_or(0.0);
   const YAML::Node& n = *found;
@@ -198,6 +226,14 @@ double Reader::number(std::string_view key, Range range, std::optional<double> f
 
 std::int64_t Reader::integer(std::string_view key, std::int64_t lo, std::int64_t hi,
                              std::optional<std::int64_t> fallback) {
+  if (record_) {
+    auto d = declaration(key, !fallback);
+    d.kind = SchemaKind::integer;
+    d.int_lo = lo;
+    d.int_hi = hi;
+    if (fallback) d.fallback = Json(*fallback);
+    record(std::move(d));
+  }
   const auto found = value(key, !fallback);
   if (!found) return fallback.value_or(lo);
   const YAML::Node& n = *found;
@@ -215,6 +251,12 @@ std::int64_t Reader::integer(std::string_view key, std::int64_t lo, std::int64_t
 }
 
 bool Reader::boolean(std::string_view key, std::optional<bool> fallback) {
+  if (record_) {
+    auto d = declaration(key, !fallback);
+    d.kind = SchemaKind::boolean;
+    if (fallback) d.fallback = Json(*fallback);
+    record(std::move(d));
+  }
   const auto found = value(key, !fallback);
   if (!found) return fallback.value_or(false);
   const YAML::Node& n = *found;
@@ -227,6 +269,15 @@ bool Reader::boolean(std::string_view key, std::optional<bool> fallback) {
 }
 
 std::string Reader::text(std::string_view key, std::optional<std::string> fallback) {
+  if (record_) {
+    auto d = declaration(key, !fallback);
+    d.kind = SchemaKind::text;
+    if (fallback) d.fallback = Json(*fallback);
+    const YAML::Node& map = node_;
+    const YAML::Node n = d.present ? map[std::string(key)] : YAML::Node();
+    d.value = n.IsScalar() ? n.Scalar() : fallback.value_or("");
+    record(std::move(d));
+  }
   const auto found = value(key, !fallback);
   if (!found) return fallback.value_or("");
   const YAML::Node& n = *found;
@@ -240,6 +291,19 @@ std::string Reader::text(std::string_view key, std::optional<std::string> fallba
 std::vector<double> Reader::numbers(std::string_view key, Range range, std::size_t min_size,
                                     std::size_t max_size,
                                     std::optional<std::vector<double>> fallback) {
+  if (record_) {
+    auto d = declaration(key, !fallback);
+    d.kind = SchemaKind::numbers;
+    d.range = range;
+    d.min_size = min_size;
+    d.max_size = max_size;
+    if (fallback) {
+      Json list = Json::array();
+      for (const double v : *fallback) list.push_back(Json(v));
+      d.fallback = std::move(list);
+    }
+    record(std::move(d));
+  }
   const auto found = value(key, !fallback);
   if (!found) return fallback.value_or(std::vector<double>{});
   const YAML::Node& n = *found;
@@ -270,6 +334,18 @@ std::vector<double> Reader::numbers(std::string_view key, Range range, std::size
 std::vector<std::string> Reader::texts(std::string_view key, std::size_t min_size,
                                        std::size_t max_size,
                                        std::optional<std::vector<std::string>> fallback) {
+  if (record_) {
+    auto d = declaration(key, !fallback);
+    d.kind = SchemaKind::texts;
+    d.min_size = min_size;
+    d.max_size = max_size;
+    if (fallback) {
+      Json list = Json::array();
+      for (const auto& v : *fallback) list.push_back(Json(v));
+      d.fallback = std::move(list);
+    }
+    record(std::move(d));
+  }
   const auto found = value(key, !fallback);
   if (!found) return fallback.value_or(std::vector<std::string>{});
   const YAML::Node& n = *found;
@@ -297,11 +373,30 @@ std::vector<std::string> Reader::texts(std::string_view key, std::size_t min_siz
 }
 
 std::optional<YAML::Node> Reader::raw(std::string_view key) {
+  if (record_) {
+    auto d = declaration(key, false);
+    d.kind = SchemaKind::raw;
+    record(std::move(d));
+  }
   return value(key, false);
 }
 
 int Reader::choice_index(std::string_view key, const std::vector<std::string_view>& names,
                          int fallback_index) {
+  if (record_) {
+    auto d = declaration(key, fallback_index < 0);
+    d.kind = SchemaKind::choice;
+    for (const auto& name : names) d.choices.emplace_back(name);
+    const auto fallback_name = [&]() -> std::string {
+      return fallback_index >= 0 ? std::string(names[static_cast<std::size_t>(fallback_index)])
+                                 : "";
+    };
+    if (fallback_index >= 0) d.fallback = Json(fallback_name());
+    const YAML::Node& map = node_;
+    const YAML::Node n = d.present ? map[std::string(key)] : YAML::Node();
+    d.value = n.IsScalar() ? n.Scalar() : fallback_name();
+    record(std::move(d));
+  }
   const auto found = value(key, fallback_index < 0);
   if (!found) return fallback_index;
   const YAML::Node& n = *found;
@@ -316,23 +411,45 @@ int Reader::choice_index(std::string_view key, const std::vector<std::string_vie
 }
 
 Reader Reader::child(std::string_view key) {
+  return open_child(key, true);
+}
+
+Reader Reader::open_child(std::string_view key, bool required) {
+  if (record_) {
+    auto d = declaration(key, required);
+    d.kind = SchemaKind::object;
+    record(std::move(d));
+  }
   const auto n = value(key, true);
   if (n && !n->IsMap()) fail(key, "expected a map, got " + scalar_or_kind(*n));
   const bool usable = n && n->IsMap();
   Reader r(usable ? *n : YAML::Node(YAML::NodeType::Map), file_, key_path(key), ctx_);
   r.silent_ = silent_ || !usable;
+  record_child(r, key);
   return r;
 }
 
 std::optional<Reader> Reader::optional_child(std::string_view key) {
   if (!has(key)) {
+    if (record_) {
+      auto d = declaration(key, false);
+      d.kind = SchemaKind::object;
+      record(std::move(d));
+    }
     declared_.emplace_back(key);
     return std::nullopt;
   }
-  return child(key);
+  return open_child(key, false);
 }
 
 std::vector<Reader> Reader::list(std::string_view key, std::size_t min_size, std::size_t max_size) {
+  if (record_) {
+    auto d = declaration(key, min_size > 0);
+    d.kind = SchemaKind::list;
+    d.min_size = min_size;
+    d.max_size = max_size;
+    record(std::move(d));
+  }
   const auto found = value(key, min_size > 0);
   std::vector<Reader> out;
   if (!found) return out;
@@ -353,6 +470,7 @@ std::vector<Reader> Reader::list(std::string_view key, std::size_t min_size, std
     }
     out.emplace_back(n[i].IsMap() ? n[i] : YAML::Node(YAML::NodeType::Map), file_, element, ctx_);
     out.back().silent_ = silent_ || !n[i].IsMap();
+    record_child(out.back(), key);
   }
   return out;
 }
@@ -374,6 +492,11 @@ bool put(YAML::Node root, const std::string& path, const YAML::Node& value,
 }  // namespace
 
 Reader Reader::child_or_file(std::string_view key) {
+  if (record_) {
+    auto d = declaration(key, true);
+    d.kind = SchemaKind::object_or_file;
+    record(std::move(d));
+  }
   const YAML::Node& map = node_;
   if (!has(key) || !map[std::string(key)].IsScalar()) return child(key);
   const std::string name = text(key);
@@ -383,6 +506,7 @@ Reader Reader::child_or_file(std::string_view key) {
   const auto unreadable = [&] {
     Reader r(YAML::Node(YAML::NodeType::Map), target, key_path(key), ctx_);
     r.silent_ = true;
+    record_child(r, key);
     return r;
   };
   // Checked before reading: a folder opens as a stream and then throws std::ios_base::failure on
@@ -411,6 +535,7 @@ Reader Reader::child_or_file(std::string_view key) {
     Reader r(loaded.IsMap() ? loaded : YAML::Node(YAML::NodeType::Map), target, key_path(key),
              ctx_);
     r.silent_ = silent_ || !loaded.IsMap();
+    record_child(r, key);
     return r;
   } catch (const YAML::BadFile&) {
     fail(key, "cannot open file " + target);
@@ -606,6 +731,7 @@ Document finish_load(std::function<YAML::Node()> parse, const std::string& name,
   // Subtrees first, so that a --set can still adjust a key inside one.
   for (const auto& o : node_overrides) apply_node_override(root, o, *doc.context);
   for (const auto& o : overrides) apply_override(root, o, *doc.context);
+  doc.context->recorder = active_recorder();
   doc.root.emplace(root, name, "", doc.context);
   return doc;
 }
