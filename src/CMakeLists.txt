@@ -24,6 +24,21 @@ rig_module(telemetry DEPS rig_config Threads::Threads)
 # The RT-heartbeat monitor pets the systemd watchdog through libsystemd (sd_notify).
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(SYSTEMD REQUIRED IMPORTED_TARGET libsystemd)
+target_compile_definitions(rig_telemetry PRIVATE RIG_VERSION="${PROJECT_VERSION}")
+# MAT files (telemetry.format: [csv, mat]) through libmatio when it is there (Debian
+# libmatio-dev); without it the build works and `mat` is a configuration error.
+option(RIG_MATIO "Write MAT files through libmatio when pkg-config finds it" ON)
+if(RIG_MATIO)
+  pkg_check_modules(MATIO IMPORTED_TARGET matio)
+endif()
+if(MATIO_FOUND)
+  # PUBLIC: tests read the files back through matio's own API.
+  target_link_libraries(rig_telemetry PUBLIC PkgConfig::MATIO)
+  target_compile_definitions(rig_telemetry PUBLIC RIG_HAVE_MATIO=1)
+  message(STATUS "MAT files: libmatio ${MATIO_VERSION}")
+else()
+  message(STATUS "MAT files: off (no libmatio; install libmatio-dev)")
+endif()
 rig_module(safety DEPS rig_config rig_telemetry Threads::Threads PkgConfig::SYSTEMD)
 rig_module(rt DEPS rig_config rig_reference rig_estimate rig_control rig_telemetry rig_safety
            Threads::Threads)

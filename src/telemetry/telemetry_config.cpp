@@ -1,5 +1,9 @@
 #include "telemetry/telemetry_config.hpp"
 
+#include <algorithm>
+
+#include "telemetry/mat_file.hpp"
+
 namespace rig::telemetry {
 
 TelemetryConfig read_telemetry_config(config::Reader& r) {
@@ -10,6 +14,22 @@ TelemetryConfig read_telemetry_config(config::Reader& r) {
       "ring_records", 2, std::int64_t{1} << 24, static_cast<std::int64_t>(defaults.ring_records)));
   c.decimation = static_cast<std::size_t>(
       r.integer("decimation", 1, 1'000'000, static_cast<std::int64_t>(defaults.decimation)));
+  const auto formats = r.texts("format", 1, 2, std::vector<std::string>{"csv"});
+  for (const auto& f : formats) {
+    if (f != "csv" && f != "mat") {
+      r.error("format", "unknown format '" + f + "' (expected csv or mat)");
+    }
+  }
+  const auto has = [&](const char* f) {
+    return std::find(formats.begin(), formats.end(), f) != formats.end();
+  };
+  c.mat = has("mat");
+  if (!has("csv")) {
+    r.error("format", "must include csv: the MAT file is made from telemetry.csv after the run");
+  }
+  if (c.mat && !mat_supported()) {
+    r.error("format", "mat: this rigd build lacks libmatio (install libmatio-dev and rebuild)");
+  }
   r.done();
   return c;
 }
