@@ -40,3 +40,12 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/rigd_main.cpp)
   target_link_libraries(rigd PRIVATE rig_app rig_warnings)
   install(TARGETS rigd RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 endif()
+
+# rigctl: the operator's CLI over rigd serve's control socket. It needs only JSON out (the
+# telemetry module's emitter) and in (yaml-cpp), not the rig.
+add_executable(rigctl ${PROJECT_SOURCE_DIR}/src/rigctl/main.cpp
+                      ${PROJECT_SOURCE_DIR}/src/rigctl/rigctl.cpp
+                      ${PROJECT_SOURCE_DIR}/src/rigctl/connection.cpp)
+target_include_directories(rigctl PRIVATE ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(rigctl PRIVATE rig_telemetry yaml-cpp rig_warnings)
+install(TARGETS rigctl RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

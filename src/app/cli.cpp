@@ -12,6 +12,7 @@
 #include "app/fault_matrix.hpp"
 #include "app/hardware_commands.hpp"
 #include "app/run_command.hpp"
+#include "app/serve_command.hpp"
 
 namespace rig::app {
 
@@ -35,6 +36,11 @@ usage:
       overruns, SIGTERM) into the default job with commissioned limits and prints the matrix
       (expected action, action taken, cycles to safe, true force beyond the limit, dropped
       records, reset and re-arm); writes DIR/fault-matrix.json. Exit 3 if a row fails.
+  rigd serve --config FILE [--log-level trace|debug|info|warn|error] [--socket PATH]
+      The daemon: opens the HAL with outputs safe, runs the loop on the real clock in SAFE and
+      takes operator commands on the control socket (serve.socket.path, default
+      /run/rigd/rigd.sock; drive it with rigctl). Telemetry and events go to
+      run.out_dir/<UTC start time>/. SIGTERM or SIGINT: hydraulics off, outputs safe, exit 0.
   rigd check-config FILE...
       Validates rig files and scenarios and prints every error (file:line:column: key: message).
   rigd safe-outputs --config FILE
@@ -124,6 +130,14 @@ int main_entry(int argc, char** argv) {
       return kExitUsage;
     }
     return compare_command(options);
+  }
+  if (command == "serve") {
+    ServeOptions options;
+    if (const auto err = parse_serve_options(args, options)) {
+      std::cerr << "rigd serve: " << *err << "\n\n" << usage();
+      return kExitUsage;
+    }
+    return serve_command(options);
   }
   if (command == "fault-matrix") return fault_matrix_command(args);
   if (command == "safe-outputs") return safe_outputs_command(args);

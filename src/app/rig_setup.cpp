@@ -112,6 +112,8 @@ void read_root(config::Reader& root, RigSetup& setup) {
         std::min(setup.recorder.post_trigger_s, setup.plan.post_fault_s);
   }
 
+  if (auto s = root.optional_child("serve")) setup.serve = read_serve_config(*s);
+
   auto channels = root.list("channels", 1, kMaxChannels);
   for (std::size_t i = 0; i < channels.size(); ++i) {
     setup.channels.push_back(read_channel(channels[i], i, setup.loop));

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "app/serve_config.hpp"
 #include "rig/config.hpp"
 #include "rig/hal/backend.hpp"
 #include "rt/channel.hpp"
@@ -33,6 +34,7 @@ struct RigSetup {
   telemetry::MetricsConfig metrics;
   safety::MonitorConfig watchdog;            // the RT heartbeat's non-RT monitor
   telemetry::FlightRecorderConfig recorder;  // the last seconds before a trip
+  ServeConfig serve;                         // `rigd serve`'s socket and logging
   std::vector<rt::Channel> channels;
   std::unique_ptr<hal::Backend> backend;
   std::vector<config::Error> errors;  // empty = valid

@@ -192,6 +192,7 @@ bool Cycle::step(double t_s, std::uint64_t cycle, std::int64_t wake_mono_ns,
   supervisor_.validate(sample_, plan_.period_s, stamp_);
   for (std::size_t i = 0; i < channels_.size(); ++i) estimators_[i].update(sample_.ch[i]);
 
+  if (hook_ != nullptr) hook_->before_step(*this);
   if (pending_) {
     apply(*pending_);
     pending_.reset();
@@ -228,6 +229,10 @@ bool Cycle::step(double t_s, std::uint64_t cycle, std::int64_t wake_mono_ns,
   if (io_.telemetry != nullptr) (void)io_.telemetry->push(record_);
   if (io_.recorder != nullptr) io_.recorder->record(record_);
   if (io_.heartbeat != nullptr) io_.heartbeat->beat(wake_mono_ns);
+  if (hook_ != nullptr) {
+    hook_->after_step(*this, record_);
+    if (hook_->finished()) return true;
+  }
   return io_.sequence != nullptr && io_.sequence->done();
 }
 

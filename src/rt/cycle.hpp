@@ -19,6 +19,7 @@
 #include "rig/estimate.hpp"
 #include "rig/hal/backend.hpp"
 #include "rt/channel.hpp"
+#include "rt/cycle_hook.hpp"
 #include "rt/program.hpp"
 #include "rt/run_sequence.hpp"
 #include "safety/event.hpp"
@@ -76,6 +77,8 @@ class Cycle {
   bool step(double t_s, std::uint64_t cycle, std::int64_t wake_mono_ns, double latency_us) noexcept;
   // RT (the RT thread, between steps). An operator command applied at the next step.
   void command(safety::Command c) noexcept { pending_ = c; }
+  // Non-RT, before the loop starts. `hook` (may be null) must outlive the cycle's steps.
+  void set_hook(CycleHook* hook) noexcept { hook_ = hook; }
   // RT. Latches a fault raised outside the cycle (the loop's overrun watchdogs, an abort).
   void trip(safety::Trip t) noexcept {
     t.t_s = stamp_.t_s;
@@ -107,6 +110,7 @@ class Cycle {
   hal::Backend& hal_;
   std::vector<Channel>& channels_;
   CycleIo io_;
+  CycleHook* hook_ = nullptr;
   RunPlan plan_;
   safety::Supervisor supervisor_;
   Program program_;
