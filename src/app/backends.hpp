@@ -15,7 +15,9 @@
 namespace rig::app {
 
 // Reads the `hal` map ({backend: NAME, NAME: {...}}) and builds the backend for `channels`
-// actuator channels. Errors go to r's context; returns nullptr on error.
+// actuator channels. Errors go to r's context; returns nullptr on error. NAME composite takes
+// {composite: {parts: [...]}}, each part a map of this same shape read by this same code (but
+// not itself composite): hal/composite/composite_backend.hpp.
 std::unique_ptr<hal::Backend> make_backend(config::Reader& hal, std::size_t channels,
                                            double period_s);
 

@@ -1,0 +1,10 @@
+# Several backends as one: each part maps its own channels' signals and outputs (hal.composite).
+file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+if(NOT sources)
+  set(sources ${CMAKE_CURRENT_BINARY_DIR}/empty_composite.cpp)
+  file(WRITE ${sources} "")
+endif()
+add_library(rig_hal_composite STATIC ${sources})
+add_library(rig::hal_composite ALIAS rig_hal_composite)
+target_include_directories(rig_hal_composite PUBLIC ${PROJECT_SOURCE_DIR}/hal)
+target_link_libraries(rig_hal_composite PUBLIC rig::core PRIVATE rig_warnings)
