@@ -6,6 +6,7 @@
 
 #include "app/rig_setup.hpp"
 #include "app/scenario.hpp"
+#include "app/serve_bridge.hpp"
 #include "rt/clock.hpp"
 #include "rt/cycle.hpp"
 #include "safety/event_log.hpp"
@@ -100,6 +101,67 @@ TEST(RealTimePath, CountingReallyCountsAllocations) {
     allocations = counter.count();
   }
   EXPECT_EQ(allocations, 1);
+}
+
+}  // namespace
+}  // namespace rig
+
+namespace rig {
+namespace {
+
+// rigd serve's RT side: the operator command queue drained at the top of the cycle, the
+// decision read back from the supervisor's event, the status snapshot published through the
+// seqlock and the telemetry tap -- none of it may allocate either.
+TEST(RealTimePath, ServeCommandDrainAndStatusPublishAllocateNothing) {
+  app::RigSetup setup = app::load_rig(RIG_SOURCE_DIR "/config/sim.yaml", {});
+  ASSERT_TRUE(setup.ok());
+  ASSERT_TRUE(setup.backend->open().ok);
+  setup.plan.duration_s = 1e6;
+  safety::EventLog events(4096);
+  app::ServeBridge bridge(events, setup.loop.period_s, setup.channels.size());
+  rt::CycleIo io{nullptr, &bridge, nullptr, nullptr, nullptr, nullptr};
+  rt::Cycle cycle(*setup.backend, setup.channels, io, setup.plan,
+                  {telemetry::Window{0.0, 1e9, false}});
+  cycle.set_hook(&bridge);
+  rt::VirtualClock clock;
+  rt::Loop loop(setup.loop, clock, cycle);  // only for its stats in the snapshot
+  bridge.set_loop(loop);
+  bridge.enable_tap(true);
+  cycle.arm(0.0);
+  std::uint64_t k = 0;
+  const auto steps = [&](int n) {
+    for (int i = 0; i < n; ++i, ++k) {
+      (void)cycle.step(static_cast<double>(k) * 1e-3, k, rt::monotonic_ns(), 0.0);
+    }
+  };
+  steps(100);  // warm-up
+  long allocations = 0;
+  int accepted = 0;
+  int refused = 0;
+  {
+    const testing::CountAllocations counter;
+    using safety::Command;
+    std::uint64_t token = 1;
+    for (const Command c : {Command::start /* refused in SAFE */, Command::hydraulics_low,
+                            Command::hydraulics_high, Command::start}) {
+      EXPECT_TRUE(bridge.submit({token++, c}));
+      steps(300);
+    }
+    steps(2000);  // RUNNING: 40 snapshots, 400 tapped records
+    app::CommandOutcome o;
+    while (bridge.poll_outcome(o)) (o.accepted ? accepted : refused) += 1;
+    telemetry::Record r;
+    while (bridge.poll_tap(r)) {
+    }
+    allocations = counter.count();
+  }
+  EXPECT_EQ(allocations, 0);
+  EXPECT_EQ(accepted, 3);
+  EXPECT_EQ(refused, 1);
+  const app::StatusSnapshot s = bridge.status();
+  EXPECT_EQ(s.state, safety::StationState::running);
+  EXPECT_GE(bridge.status_version(), 40u);
+  setup.backend->close();
 }
 
 }  // namespace

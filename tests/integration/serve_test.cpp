@@ -1,0 +1,434 @@
+// rigd serve's control socket and rigctl, against a real `rigd serve` process on the simulated
+// rig (config/sim.yaml on the real clock) with its socket and telemetry in a temporary folder.
+#include <gtest/gtest.h>
+#include <poll.h>
+#include <signal.h>
+#include <sys/socket.h>
+#include <sys/un.h>
+#include <sys/wait.h>
+#include <unistd.h>
+#include <yaml-cpp/yaml.h>
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <optional>
+#include <sstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "support/as_unprivileged.hpp"
+
+namespace rig {
+namespace {
+
+namespace fs = std::filesystem;
+using namespace std::chrono_literals;
+
+// A client of the control socket: one JSON line each way.
+class Client {
+ public:
+  explicit Client(const std::string& path) {
+    fd_ = ::socket(AF_UNIX, SOCK_STREAM | SOCK_CLOEXEC, 0);
+    sockaddr_un addr{};
+    addr.sun_family = AF_UNIX;
+    std::snprintf(addr.sun_path, sizeof addr.sun_path, "%s", path.c_str());
+    connected_ = ::connect(fd_, reinterpret_cast<sockaddr*>(&addr), sizeof addr) == 0;
+  }
+  ~Client() { close(); }
+  void close() {
+    if (fd_ >= 0) ::close(fd_);
+    fd_ = -1;
+  }
+  [[nodiscard]] bool connected() const { return connected_; }
+  void send(const std::string& line) {
+    const std::string data = line + "\n";
+    ASSERT_EQ(::send(fd_, data.data(), data.size(), MSG_NOSIGNAL),
+              static_cast<ssize_t>(data.size()));
+  }
+  std::optional<std::string> line(std::chrono::milliseconds timeout = 3000ms) {
+    const auto end = std::chrono::steady_clock::now() + timeout;
+    for (;;) {
+      if (const auto nl = buf_.find('\n'); nl != std::string::npos) {
+        std::string l = buf_.substr(0, nl);
+        buf_.erase(0, nl + 1);
+        return l;
+      }
+      const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(
+          end - std::chrono::steady_clock::now());
+      if (left.count() <= 0) return std::nullopt;
+      pollfd p{fd_, POLLIN, 0};
+      if (::poll(&p, 1, static_cast<int>(left.count())) <= 0) return std::nullopt;
+      char b[4096];
+      const ssize_t n = ::recv(fd_, b, sizeof b, 0);
+      if (n <= 0) return std::nullopt;
+      buf_.append(b, static_cast<std::size_t>(n));
+    }
+  }
+  // Sends a request and returns the parsed reply.
+  YAML::Node ask(const std::string& request) {
+    send(request);
+    const auto l = line();
+    EXPECT_TRUE(l.has_value()) << "no reply to " << request;
+    return l ? YAML::Load(*l) : YAML::Node();
+  }
+
+ private:
+  int fd_ = -1;
+  bool connected_ = false;
+  std::string buf_;
+};
+
+std::string cmd(const std::string& name, const std::string& args = {}) {
+  return "{\"v\":1,\"id\":7,\"cmd\":\"" + name + "\"" + args + "}";
+}
+std::string str(const YAML::Node& n) {
+  return n && n.IsScalar() ? n.Scalar() : "<absent>";
+}
+bool ok(const YAML::Node& r) {
+  return str(r["ok"]) == "true";
+}
+std::string code(const YAML::Node& r) {
+  return str(r["error"]["code"]);
+}
+
+// A `rigd serve` child process on a copy of config/sim.yaml in a fresh temporary folder.
+class ServeTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() /
+           ("rigd_serve_test_" + std::to_string(::getpid()) + "_" +
+            ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+    socket_ = (dir_ / "rigd.sock").string();
+    std::ifstream in(RIG_SOURCE_DIR "/config/sim.yaml");
+    std::stringstream ss;
+    ss << in.rdbuf();
+    std::string yaml = ss.str();
+    const auto replace = [&yaml](const std::string& from, const std::string& to) {
+      const auto at = yaml.find(from);
+      ASSERT_NE(at, std::string::npos) << from;
+      yaml.replace(at, from.size(), to);
+    };
+    replace("plant: rigs/", "plant: " RIG_SOURCE_DIR "/config/rigs/");
+    replace("out_dir: runs/latest", "out_dir: " + (dir_ / "runs").string());
+    // These tests are about the socket: a test machine without SCHED_FIFO, busy with the rest
+    // of the suite, must not trip the overrun interlocks under them.
+    replace("overrun: {policy: skip, max_consecutive: 10}",
+            "overrun: {policy: skip, max_consecutive: 100000, max_per_second: 0}");
+    // Anyone may connect (the unprivileged-peer test), only root and rigd's uid may operate.
+    yaml += "\nserve:\n  socket: {path: " + socket_ + ", mode: \"0666\"}\n  log_level: debug\n";
+    std::ofstream(dir_ / "rig.yaml") << yaml;
+    start();
+  }
+  void TearDown() override {
+    stop();
+    fs::remove_all(dir_);
+  }
+
+  void start() {
+    const std::string rigd = RIG_BINARY_DIR "/src/app/rigd";
+    const std::string config = (dir_ / "rig.yaml").string();
+    const std::string log = (dir_ / "rigd.log").string();
+    pid_ = ::fork();
+    if (pid_ == 0) {
+      std::freopen(log.c_str(), "w", stderr);
+      ::execl(rigd.c_str(), rigd.c_str(), "serve", "--config", config.c_str(), nullptr);
+      ::_exit(127);
+    }
+    for (int i = 0; i < 500; ++i) {
+      if (Client(socket_).connected()) return;
+      std::this_thread::sleep_for(10ms);
+    }
+    FAIL() << "rigd serve did not open " << socket_ << "; log:\n" << log_text();
+  }
+  // SIGTERM; the exit status.
+  int stop() {
+    if (pid_ <= 0) return -1;
+    ::kill(pid_, SIGTERM);
+    int status = 0;
+    ::waitpid(pid_, &status, 0);
+    pid_ = -1;
+    return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+  }
+  std::string log_text() const {
+    std::ifstream in(dir_ / "rigd.log");
+    std::stringstream ss;
+    ss << in.rdbuf();
+    return ss.str();
+  }
+  // Polls status until `state` (or the timeout).
+  bool wait_for_state(Client& c, const std::string& state, std::chrono::milliseconds timeout) {
+    const auto end = std::chrono::steady_clock::now() + timeout;
+    while (std::chrono::steady_clock::now() < end) {
+      if (str(c.ask(cmd("status"))["state"]) == state) return true;
+      std::this_thread::sleep_for(20ms);
+    }
+    return false;
+  }
+  struct Ran {
+    int code;
+    std::string out;
+    std::string err;
+  };
+  Ran rigctl(const std::string& args) {
+    const std::string out = (dir_ / "rigctl.out").string();
+    const std::string err = (dir_ / "rigctl.err").string();
+    const std::string command = RIG_BINARY_DIR "/src/app/rigctl --socket " + socket_ + " " + args +
+                                " >" + out + " 2>" + err;
+    const int status = std::system(command.c_str());
+    const auto read = [](const std::string& p) {
+      std::ifstream in(p);
+      std::stringstream ss;
+      ss << in.rdbuf();
+      return ss.str();
+    };
+    return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, read(out), read(err)};
+  }
+
+  fs::path dir_;
+  std::string socket_;
+  pid_t pid_ = -1;
+};
+
+TEST_F(ServeTest, StatusReportsStateLoopStatsChannelsAndLimits) {
+  Client c(socket_);
+  ASSERT_TRUE(c.connected());
+  const YAML::Node first = c.ask("{\"v\":1,\"id\":\"q1\",\"cmd\":\"status\"}");
+  ASSERT_TRUE(ok(first)) << first;
+  EXPECT_EQ(str(first["v"]), "1");
+  EXPECT_EQ(str(first["id"]), "q1");
+  EXPECT_EQ(str(first["state"]), "SAFE");
+  EXPECT_EQ(str(first["fault"]["latched"]), "false");
+  EXPECT_EQ(str(first["backend"]), "sim");
+  ASSERT_EQ(first["channels"].size(), 1u);
+  EXPECT_EQ(str(first["channels"][0]["name"]), "force");
+  EXPECT_EQ(str(first["channels"][0]["controller"]), "pid");
+  EXPECT_EQ(str(first["channels"][0]["controlled"]), "force");
+  // config/sim.yaml commissions five limits on the channel; the force interlock among them.
+  const YAML::Node limits = first["channels"][0]["limits"];
+  ASSERT_EQ(limits.size(), 5u);
+  EXPECT_EQ(str(limits[0]["quantity"]), "force_N");
+  EXPECT_DOUBLE_EQ(limits[0]["upper"].as<double>(), 12000.0);
+  EXPECT_DOUBLE_EQ(first["period_s"].as<double>(), 1e-3);
+  // The loop runs on the real clock: 200 ms later it has done about 200 more cycles.
+  std::this_thread::sleep_for(200ms);
+  const YAML::Node second = c.ask(cmd("status"));
+  const double dcycles =
+      second["loop"]["cycles"].as<double>() - first["loop"]["cycles"].as<double>();
+  EXPECT_GT(dcycles, 120.0);
+  EXPECT_LT(dcycles, 280.0);
+  EXPECT_GE(second["loop"]["latency_us"]["max"].as<double>(),
+            second["loop"]["latency_us"]["p99"].as<double>());
+  EXPECT_GE(second["loop"]["latency_us"]["p99"].as<double>(),
+            second["loop"]["latency_us"]["p50"].as<double>());
+}
+
+TEST_F(ServeTest, OperatorSessionThroughTheSocketWalksTheStationStates) {
+  Client c(socket_);
+  ASSERT_TRUE(c.connected());
+  YAML::Node r = c.ask(cmd("hydraulics", ",\"level\":\"low\""));
+  ASSERT_TRUE(ok(r)) << r;
+  EXPECT_EQ(str(r["from"]), "SAFE");
+  EXPECT_EQ(str(r["state"]), "HYDRAULICS_LOW");
+  std::this_thread::sleep_for(100ms);
+  r = c.ask(cmd("hydraulics", ",\"level\":\"high\""));
+  ASSERT_TRUE(ok(r)) << r;
+  EXPECT_EQ(str(r["state"]), "HYDRAULICS_HIGH");
+  std::this_thread::sleep_for(300ms);
+  r = c.ask(cmd("start"));
+  ASSERT_TRUE(ok(r)) << r;
+  EXPECT_EQ(str(r["state"]), "RUNNING");
+  std::this_thread::sleep_for(400ms);
+  r = c.ask(cmd("status"));
+  EXPECT_EQ(str(r["state"]), "RUNNING");
+  EXPECT_GT(r["t_s"].as<double>(), 0.25);  // test time runs from the start
+  r = c.ask(cmd("stop"));
+  ASSERT_TRUE(ok(r)) << r;
+  EXPECT_EQ(str(r["state"]), "STOPPING");
+  EXPECT_TRUE(wait_for_state(c, "HYDRAULICS_HIGH", 5000ms));
+  r = c.ask(cmd("hydraulics", ",\"level\":\"off\""));
+  ASSERT_TRUE(ok(r)) << r;
+  EXPECT_EQ(str(r["state"]), "SAFE");
+  EXPECT_EQ(str(c.ask(cmd("status"))["fault"]["latched"]), "false");
+}
+
+TEST_F(ServeTest, StartInSafeIsRefusedWithTheSupervisorsReason) {
+  Client c(socket_);
+  const YAML::Node r = c.ask(cmd("start"));
+  EXPECT_FALSE(ok(r));
+  EXPECT_EQ(code(r), "refused");
+  EXPECT_NE(str(r["error"]["message"]).find("SAFE"), std::string::npos) << r;
+  EXPECT_EQ(str(c.ask(cmd("status"))["state"]), "SAFE");
+}
+
+TEST_F(ServeTest, BadJsonIsAnsweredAndTheConnectionSurvives) {
+  Client c(socket_);
+  EXPECT_EQ(code(c.ask("{\"v\":1,\"cmd\":")), "bad_json");
+  EXPECT_EQ(code(c.ask("[1,2,3]")), "bad_json");  // JSON, but not an object
+  EXPECT_EQ(code(c.ask("{\"v\":2,\"id\":1,\"cmd\":\"status\"}")), "bad_argument");
+  EXPECT_EQ(code(c.ask(cmd("hydraulics", ",\"level\":\"max\""))), "bad_argument");
+  const YAML::Node r = c.ask(cmd("status"));
+  EXPECT_TRUE(ok(r));
+  EXPECT_EQ(str(r["id"]), "7");
+}
+
+TEST_F(ServeTest, UnknownCommandEchoesTheIdAndNotImplementedOnesSaySo) {
+  Client c(socket_);
+  const YAML::Node r = c.ask("{\"v\":1,\"id\":{\"n\":[1,\"x\"]},\"cmd\":\"launch\"}");
+  EXPECT_EQ(code(r), "unknown_command");
+  EXPECT_EQ(str(r["id"]["n"][1]), "x");
+  EXPECT_EQ(code(c.ask(cmd("reload"))), "not_implemented");
+  EXPECT_EQ(code(c.ask(cmd("set", ",\"key\":\"a\",\"value\":\"1\""))), "not_implemented");
+}
+
+TEST_F(ServeTest, UnprivilegedPeerMayWatchButNotMoveTheActuator) {
+  if (::geteuid() != 0) GTEST_SKIP() << "needs root to have a peer of another uid";
+  const std::string socket = socket_;
+  const std::string seen = testing::as_unprivileged([&socket] {
+    Client c(socket);
+    if (!c.connected()) return std::string("no connection");
+    const YAML::Node h = c.ask(cmd("hydraulics", ",\"level\":\"low\""));
+    const YAML::Node s = c.ask(cmd("status"));
+    const YAML::Node stop = c.ask(cmd("stop"));  // safe, so anyone may ask (SAFE refuses it)
+    return code(h) + " " + str(s["state"]) + " " + code(stop);
+  });
+  EXPECT_EQ(seen, "unauthorised SAFE refused");
+  Client root(socket_);
+  EXPECT_EQ(str(root.ask(cmd("status"))["state"]), "SAFE");  // nothing moved
+}
+
+TEST_F(ServeTest, SubscriberThatHangsUpMidStreamDisturbsNoOne) {
+  Client a(socket_);
+  Client b(socket_);
+  const std::string sub = ",\"signals\":[\"force\",\"reference\",\"force.valve\"],\"rate_Hz\":100";
+  ASSERT_TRUE(ok(a.ask(cmd("subscribe", sub))));
+  const YAML::Node ack = b.ask(cmd("subscribe", sub));
+  ASSERT_TRUE(ok(ack)) << ack;
+  EXPECT_DOUBLE_EQ(ack["rate_Hz"].as<double>(), 100.0);
+  for (int i = 0; i < 5; ++i) ASSERT_TRUE(a.line().has_value());
+  a.close();  // mid-stream
+  const auto t0 = std::chrono::steady_clock::now();
+  int lines = 0;
+  double last_t = -1e9;
+  bool increasing = true;
+  while (std::chrono::steady_clock::now() - t0 < 500ms) {
+    const auto l = b.line(1000ms);
+    ASSERT_TRUE(l.has_value());
+    const YAML::Node u = YAML::Load(*l);
+    ASSERT_TRUE(u["values"]["force"]) << *l;
+    ASSERT_TRUE(u["values"]["force.valve"]) << *l;
+    EXPECT_EQ(str(u["state"]), "SAFE");
+    increasing = increasing && u["t_s"].as<double>() > last_t;
+    last_t = u["t_s"].as<double>();
+    ++lines;
+  }
+  // 100 Hz for 0.5 s, less the start-up of the reading.
+  EXPECT_GT(lines, 30);
+  EXPECT_LT(lines, 80);
+  EXPECT_TRUE(increasing);
+  Client c(socket_);
+  const YAML::Node s = c.ask(cmd("status"));
+  EXPECT_EQ(str(s["state"]), "SAFE");
+  EXPECT_EQ(str(s["fault"]["latched"]), "false");
+}
+
+TEST_F(ServeTest, EventsListTheCommandsAndFollowStreamsNewOnes) {
+  Client op(socket_);
+  ASSERT_TRUE(ok(op.ask(cmd("hydraulics", ",\"level\":\"low\""))));
+  Client watcher(socket_);
+  std::this_thread::sleep_for(100ms);  // the event log's writer thread hands events on
+  const YAML::Node r = watcher.ask(cmd("events", ",\"follow\":true"));
+  ASSERT_TRUE(ok(r)) << r;
+  bool saw_low = false;
+  for (const auto& e : r["events"]) {
+    saw_low =
+        saw_low || (str(e["kind"]) == "command_accepted" && str(e["command"]) == "hydraulics_low");
+  }
+  EXPECT_TRUE(saw_low);
+  ASSERT_TRUE(ok(op.ask(cmd("hydraulics", ",\"level\":\"off\""))));
+  bool saw_off = false;
+  for (int i = 0; i < 10 && !saw_off; ++i) {
+    const auto l = watcher.line(2000ms);
+    ASSERT_TRUE(l.has_value());
+    const YAML::Node e = YAML::Load(*l)["event"];
+    saw_off = str(e["kind"]) == "command_accepted" && str(e["command"]) == "hydraulics_off";
+  }
+  EXPECT_TRUE(saw_off);
+}
+
+TEST_F(ServeTest, SigtermEndsInSafeWithExitZeroAndTheRecordOnDisk) {
+  Client c(socket_);
+  ASSERT_TRUE(ok(c.ask(cmd("hydraulics", ",\"level\":\"low\""))));
+  EXPECT_EQ(stop(), 0);
+  EXPECT_FALSE(fs::exists(socket_));
+  const auto runs = dir_ / "runs";
+  ASSERT_TRUE(fs::exists(runs));
+  int sessions = 0;
+  for (const auto& d : fs::directory_iterator(runs)) {
+    ++sessions;
+    EXPECT_TRUE(fs::exists(d.path() / "telemetry.csv"));
+    std::ifstream ev(d.path() / "events.jsonl");
+    std::stringstream ss;
+    ss << ev.rdbuf();
+    // The signal depressurised the rig the orderly way: hydraulics_off accepted, SAFE.
+    EXPECT_NE(ss.str().find("\"command\":\"hydraulics_off\""), std::string::npos) << ss.str();
+  }
+  EXPECT_EQ(sessions, 1);
+  EXPECT_NE(log_text().find("outputs safe"), std::string::npos);
+}
+
+TEST_F(ServeTest, RigctlScriptedOperatorSession) {
+  auto r = rigctl("status");
+  EXPECT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("SAFE"), std::string::npos);
+  EXPECT_NE(r.out.find("pid"), std::string::npos);  // the channel table
+  r = rigctl("start");
+  EXPECT_EQ(r.code, 2);  // refused in SAFE
+  EXPECT_NE(r.err.find("refused"), std::string::npos);
+  r = rigctl("hydraulics low");
+  EXPECT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("SAFE -> HYDRAULICS_LOW"), std::string::npos) << r.out;
+  std::this_thread::sleep_for(100ms);
+  r = rigctl("hydraulics high");
+  EXPECT_EQ(r.code, 0) << r.err;
+  std::this_thread::sleep_for(300ms);
+  r = rigctl("start");
+  EXPECT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("RUNNING"), std::string::npos);
+  r = rigctl("watch force,reference --rate 20 --duration 0.5");
+  EXPECT_EQ(r.code, 0) << r.err;
+  int updates = 0;
+  std::istringstream lines(r.out);
+  for (std::string l; std::getline(lines, l);) {
+    if (l.find("RUNNING") != std::string::npos && l.find("force=") != std::string::npos &&
+        l.find("reference=") != std::string::npos) {
+      ++updates;
+    }
+  }
+  EXPECT_GE(updates, 5) << r.out;  // 20 Hz for 0.5 s
+  EXPECT_LE(updates, 12) << r.out;
+  r = rigctl("--json stop");
+  EXPECT_EQ(r.code, 0) << r.err;
+  EXPECT_TRUE(ok(YAML::Load(r.out))) << r.out;
+  r = rigctl("reset");
+  EXPECT_EQ(r.code, 2);  // nothing to reset: not faulted
+  EXPECT_NE(r.err.find("not faulted"), std::string::npos) << r.err;
+  r = rigctl("hydraulics sideways");
+  EXPECT_EQ(r.code, 1);
+  const auto gone = RIG_BINARY_DIR "/src/app/rigctl --socket " + (dir_ / "nope.sock").string() +
+                    " status 2>" + (dir_ / "err").string();
+  const int status = std::system(gone.c_str());
+  EXPECT_EQ(WEXITSTATUS(status), 3);
+  std::ifstream err(dir_ / "err");
+  std::stringstream ss;
+  ss << err.rdbuf();
+  EXPECT_NE(ss.str().find("nope.sock"), std::string::npos);
+  EXPECT_NE(ss.str().find("rigd serve"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace rig
