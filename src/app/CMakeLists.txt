@@ -13,7 +13,7 @@ target_link_libraries(rig_app PUBLIC rig::core spdlog::spdlog PRIVATE rig_warnin
 target_compile_definitions(
   rig_app PRIVATE RIG_PLOT_SCRIPT="${CMAKE_CURRENT_SOURCE_DIR}/plot_compare.py"
                   RIG_INSTALLED_PLOT_SCRIPT="${CMAKE_INSTALL_FULL_DATADIR}/rigd/plot_compare.py")
-install(PROGRAMS plot_compare.py DESTINATION ${CMAKE_INSTALL_DATADIR}/rigd)
+install(PROGRAMS plot_compare.py rigd_plot.py DESTINATION ${CMAKE_INSTALL_DATADIR}/rigd)
 if(RIG_HAL_SIM)
   target_link_libraries(rig_app PUBLIC rig::hal_sim)
   target_compile_definitions(rig_app PUBLIC RIG_HAVE_HAL_SIM=1)

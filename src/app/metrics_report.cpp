@@ -26,6 +26,7 @@ telemetry::RunReport make_report(const RunResult& r, const RigSetup& setup) {
         {r.trip.t_s, std::string(safety::code_name(r.trip.code)), describe_trip(r), r.hal_detail});
   }
   report.info = {{"config", setup.source},
+                 {"config_sha256", setup.config_hash},
                  {"backend", std::string(setup.backend->name())},
                  {"clock", setup.clock == ClockKind::virtual_time ? "virtual" : "real"},
                  {"period_s", std::to_string(setup.loop.period_s)},
@@ -34,6 +35,7 @@ telemetry::RunReport make_report(const RunResult& r, const RigSetup& setup) {
                  {"final_state", std::string(safety::name(r.final_state))},
                  {"events", r.events_jsonl.string()},
                  {"dropped_events", std::to_string(r.dropped_events)}};
+  if (!r.telemetry_mat.empty()) report.info.emplace_back("telemetry_mat", r.telemetry_mat.string());
   if (!r.flight_recording.empty())
     report.info.emplace_back("flight_recording", r.flight_recording.string());
   for (const auto& c : r.channels) {

@@ -1,11 +1,14 @@
 #include "app/rig_setup.hpp"
 
 #include <algorithm>
+#include <fstream>
+#include <iterator>
 
 #include "app/backends.hpp"
 #include "app/embedded_config.hpp"
 #include "rig/control/factory.hpp"
 #include "rig/reference.hpp"
+#include "telemetry/config_hash.hpp"
 
 namespace rig::app {
 
@@ -132,9 +135,10 @@ void read_root(config::Reader& root, RigSetup& setup) {
   root.done();
 }
 
-RigSetup finish(config::Document doc, std::string source) {
+RigSetup finish(config::Document doc, std::string source, std::string hash) {
   RigSetup setup;
   setup.source = std::move(source);
+  setup.config_hash = std::move(hash);
   if (doc.root) read_root(*doc.root, setup);
   config::report_unapplied_overrides(*doc.context);
   setup.errors = doc.context->errors;
@@ -145,19 +149,28 @@ RigSetup finish(config::Document doc, std::string source) {
 
 RigSetup load_rig(const std::string& file, const std::vector<std::string>& overrides,
                   const std::vector<config::NodeOverride>& node_overrides) {
-  return finish(config::load(file, overrides, node_overrides), file);
+  // An unreadable file hashes as empty; config::load reports it and the setup never runs.
+  std::ifstream f(file, std::ios::binary);
+  const std::string bytes{std::istreambuf_iterator<char>(f), std::istreambuf_iterator<char>()};
+  // In the order config::load applies them: subtrees first, then --set.
+  std::vector<std::string> applied;
+  for (const auto& n : node_overrides) applied.push_back(n.path + "=" + YAML::Dump(n.value));
+  applied.insert(applied.end(), overrides.begin(), overrides.end());
+  return finish(config::load(file, overrides, node_overrides), file,
+                telemetry::config_hash(bytes, applied));
 }
 
 RigSetup load_rig_text(const std::string& text, const std::string& name,
                        const std::vector<std::string>& overrides) {
-  return finish(config::load_text(text, name, overrides), name);
+  return finish(config::load_text(text, name, overrides), name,
+                telemetry::config_hash(text, overrides));
 }
 
 RigSetup load_embedded_default(const std::vector<std::string>& overrides) {
   register_embedded_files();
-  return finish(
-      config::load_text(std::string(embedded_default_text()), kEmbeddedDefaultName, overrides),
-      kEmbeddedDefaultName);
+  const std::string text(embedded_default_text());
+  return finish(config::load_text(text, kEmbeddedDefaultName, overrides), kEmbeddedDefaultName,
+                telemetry::config_hash(text, overrides));
 }
 
 }  // namespace rig::app

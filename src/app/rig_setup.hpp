@@ -26,6 +26,7 @@ enum class ClockKind : unsigned char { virtual_time, real_time };
 struct RigSetup {
   std::string source;       // the file (or "<embedded>/sim.yaml")
   std::string description;  // `rig:` free text
+  std::string config_hash;  // of the file's bytes and the overrides (telemetry/config_hash.hpp)
   rt::LoopConfig loop;
   rt::RunPlan plan;
   ClockKind clock = ClockKind::virtual_time;

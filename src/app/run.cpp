@@ -11,6 +11,8 @@
 #include "safety/heartbeat_monitor.hpp"
 #include "telemetry/columns.hpp"
 #include "telemetry/flight_recorder.hpp"
+#include "telemetry/header.hpp"
+#include "telemetry/mat_file.hpp"
 #include "telemetry/writer.hpp"
 
 namespace rig::app {
@@ -37,15 +39,23 @@ telemetry::Columns make_columns(const RigSetup& setup) {
   return telemetry::Columns(std::move(layout));
 }
 
-std::vector<std::string> header_comments(const RigSetup& setup) {
-  std::vector<std::string> lines{"rigd " + std::string("0.1.0"), "config: " + setup.source};
-  if (!setup.description.empty()) lines.push_back("rig: " + setup.description);
-  lines.push_back("backend: " + std::string(setup.backend->name()));
-  lines.push_back("period_s: " + std::to_string(setup.loop.period_s));
+std::vector<std::string> header_comments(const RigSetup& setup, const telemetry::Columns& columns) {
+  telemetry::HeaderInfo info;
+  info.config = setup.source;
+  info.config_sha256 = setup.config_hash;
+  info.rig = setup.description;
+  info.backend = std::string(setup.backend->name());
+  info.start = std::chrono::system_clock::now();
+  info.period_s = setup.loop.period_s;
+  info.decimation = setup.telemetry.decimation;
+  info.formats = {"csv"};
+  if (setup.telemetry.mat) info.formats.emplace_back("mat");
   for (const auto& c : setup.channels) {
-    lines.push_back("channel " + c.name + ": controller " + std::string(c.controller->type()));
+    info.channels.push_back(
+        {c.name, c.controlled == ControlledVariable::force ? "force" : "position",
+         c.actuator == Actuator::valve ? "valve" : "drive", std::string(c.controller->type())});
   }
-  return lines;
+  return telemetry::header_lines(info, columns);
 }
 
 std::vector<std::string> channel_names(const RigSetup& setup) {
@@ -86,7 +96,9 @@ RunResult run_rig(RigSetup& setup, const ProgressFn& progress, const WarnFn& war
   std::filesystem::create_directories(out, ec);
   telemetry::Writer writer(make_columns(setup), setup.telemetry.ring_records,
                            setup.telemetry.decimation);
-  if (const auto started = writer.start(result.telemetry_csv, header_comments(setup)); !started) {
+  if (const auto started =
+          writer.start(result.telemetry_csv, header_comments(setup, writer.columns()));
+      !started) {
     setup.backend->close();
     result.exit_code = kExitIo;
     result.error = "cannot write telemetry: " + started.reason;
@@ -219,6 +231,17 @@ RunResult run_rig(RigSetup& setup, const ProgressFn& progress, const WarnFn& war
     // The run itself was fine, but its record is not whole: say so rather than exit 0.
     if (result.exit_code == kExitOk) result.exit_code = kExitIo;
     result.error = "telemetry: writing " + result.telemetry_csv.string() + " failed";
+  }
+  if (setup.telemetry.mat && !writer.write_failed()) {
+    // After the loop and the writer stopped: the conversion reads the finished CSV back.
+    result.telemetry_mat = out / "telemetry.mat";
+    if (const auto converted =
+            telemetry::write_mat_from_csv(result.telemetry_csv, result.telemetry_mat);
+        !converted) {
+      if (result.exit_code == kExitOk) result.exit_code = kExitIo;
+      result.error = "telemetry: " + converted.reason;
+      result.telemetry_mat.clear();
+    }
   }
   if (const auto written = write_metrics_json(result, setup); !written) {
     if (result.exit_code == kExitOk) result.exit_code = kExitIo;

@@ -42,6 +42,7 @@ struct RunResult {
   std::uint64_t records_written = 0;
   std::uint64_t dropped_records = 0;
   std::filesystem::path telemetry_csv;
+  std::filesystem::path telemetry_mat;  // empty unless telemetry.format lists mat
   std::filesystem::path metrics_json;
   std::filesystem::path events_jsonl;
   std::filesystem::path flight_recording;  // empty when nothing tripped
