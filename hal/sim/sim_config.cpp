@@ -121,38 +121,37 @@ void check_couplings(config::Reader& sim, const std::vector<ChannelConfig>& chan
   }
 }
 
+// 4-20 mA transmitters spanning +/-force_N, +/-position_m and 0..pressure_Pa on every signal.
+std::array<SignalConfig, kSignalCount> current_loop_signals(double force_N, double position_m,
+                                                            double pressure_Pa) {
+  std::array<SignalConfig, kSignalCount> s{};
+  const auto set = [&s](Signal k, double lo, double hi) {
+    s[static_cast<std::size_t>(k)] = current_loop_signal(lo, hi);
+  };
+  set(Signal::force, -force_N, force_N);
+  set(Signal::position, -position_m, position_m);
+  set(Signal::pressure_a, 0.0, pressure_Pa);
+  set(Signal::pressure_b, 0.0, pressure_Pa);
+  set(Signal::supply, 0.0, pressure_Pa);
+  set(Signal::return_line, 0.0, pressure_Pa);
+  set(Signal::far_end_position, -position_m, position_m);
+  return s;
+}
+
 }  // namespace
 
 std::array<SignalConfig, kSignalCount> default_signals(const PlantParams& p) {
   const auto& c = p.cylinder;
-  const double f = 1.25 * p.supply_Pa * std::max(c.area_a_m2, c.area_b_m2);
-  const double x = 0.6 * c.stroke_m;
-  const double pmax = 1.25 * c.relief.cracking_Pa;
-  std::array<SignalConfig, kSignalCount> s{};
-  s[static_cast<std::size_t>(Signal::force)] = current_loop_signal(-f, f);
-  s[static_cast<std::size_t>(Signal::position)] = current_loop_signal(-x, x);
-  s[static_cast<std::size_t>(Signal::pressure_a)] = current_loop_signal(0.0, pmax);
-  s[static_cast<std::size_t>(Signal::pressure_b)] = current_loop_signal(0.0, pmax);
-  s[static_cast<std::size_t>(Signal::supply)] = current_loop_signal(0.0, pmax);
-  s[static_cast<std::size_t>(Signal::return_line)] = current_loop_signal(0.0, pmax);
-  s[static_cast<std::size_t>(Signal::far_end_position)] = current_loop_signal(-x, x);
-  return s;
+  return current_loop_signals(1.25 * p.supply_Pa * std::max(c.area_a_m2, c.area_b_m2),
+                              0.6 * c.stroke_m, 1.25 * c.relief.cracking_Pa);
 }
 
 std::array<SignalConfig, kSignalCount> default_signals(const EhaParams& p) {
   const auto& c = p.cylinder;
   const double pmax = 1.25 * c.relief.cracking_Pa;
-  const double f = pmax * std::max(c.area_a_m2, c.area_b_m2);
-  const double x = 0.6 * c.stroke_m;
-  std::array<SignalConfig, kSignalCount> s{};
-  s[static_cast<std::size_t>(Signal::force)] = current_loop_signal(-f, f);
-  s[static_cast<std::size_t>(Signal::position)] = current_loop_signal(-x, x);
-  s[static_cast<std::size_t>(Signal::pressure_a)] = current_loop_signal(0.0, pmax);
-  s[static_cast<std::size_t>(Signal::pressure_b)] = current_loop_signal(0.0, pmax);
-  s[static_cast<std::size_t>(Signal::supply)] = current_loop_signal(0.0, pmax);
+  auto s = current_loop_signals(pmax * std::max(c.area_a_m2, c.area_b_m2), 0.6 * c.stroke_m, pmax);
+  // A pump-controlled EHA has no supply line, and its far end is the load, not a second piston.
   s[static_cast<std::size_t>(Signal::supply)].wired = false;
-  s[static_cast<std::size_t>(Signal::return_line)] = current_loop_signal(0.0, pmax);
-  s[static_cast<std::size_t>(Signal::far_end_position)] = current_loop_signal(-x, x);
   s[static_cast<std::size_t>(Signal::far_end_position)].wired = false;
   return s;
 }

@@ -11,6 +11,26 @@
 
 namespace {
 
+// The timed loop: 1 ms of plant per iteration, the sim pressurised first (it starts with the
+// hydraulics off), `command` setting each cycle's outputs from the loop time.
+template <class Command>
+void step_sim(benchmark::State& state, rig::hal::Backend& backend, Command command) {
+  rig::Sample sample;
+  rig::CommandSet cmd;
+  cmd.station.hydraulics = rig::Hydraulics::high;
+  (void)backend.write(cmd);
+  std::uint64_t k = 0;
+  for (auto _ : state) {
+    ++k;
+    sample.t_s = 1.0e-3 * static_cast<double>(k);
+    benchmark::DoNotOptimize(backend.read(sample));
+    command(sample.t_s, cmd);
+    benchmark::DoNotOptimize(backend.write(cmd));
+  }
+  const double virtual_s = 1.0e-3 * static_cast<double>(state.iterations());
+  state.counters["rtf"] = benchmark::Counter(virtual_s, benchmark::Counter::kIsRate);
+}
+
 void sim_rig(benchmark::State& state, const std::string& rig) {
   auto doc = rig::config::load_text(
       "channels:\n  - plant: " RIG_SOURCE_DIR "/config/rigs/" + rig + ".yaml\n", "bench.yaml", {});
@@ -19,22 +39,11 @@ void sim_rig(benchmark::State& state, const std::string& rig) {
     state.SkipWithError(rig::config::report(*doc.context).c_str());
     return;
   }
+  // A 1 Hz, 1 V valve sine keeps the plant moving through every regime of the orifices.
+  step_sim(state, *backend, [](double t_s, rig::CommandSet& cmd) {
+    cmd.ch[0].valve_V = std::sin(2.0 * M_PI * t_s);
+  });
   auto& sim = static_cast<rig::sim::SimBackend&>(*backend);
-  rig::Sample sample;
-  rig::CommandSet cmd;
-  cmd.station.hydraulics = rig::Hydraulics::high;  // the sim starts depressurised
-  (void)backend->write(cmd);
-  std::uint64_t k = 0;
-  for (auto _ : state) {
-    ++k;
-    sample.t_s = 1.0e-3 * static_cast<double>(k);
-    benchmark::DoNotOptimize(backend->read(sample));
-    // A 1 Hz, 1 V valve sine keeps the plant moving through every regime of the orifices.
-    cmd.ch[0].valve_V = std::sin(2.0 * M_PI * sample.t_s);
-    benchmark::DoNotOptimize(backend->write(cmd));
-  }
-  const double virtual_s = 1.0e-3 * static_cast<double>(state.iterations());
-  state.counters["rtf"] = benchmark::Counter(virtual_s, benchmark::Counter::kIsRate);
   state.counters["steps_per_ms"] = std::ceil(1.0e-3 / sim.step_s(0) - 1e-9);
   state.counters["f_hyd_Hz"] =
       rig::sim::natural_frequency_radps(sim.plant(0).params()) / (2.0 * M_PI);
@@ -57,21 +66,10 @@ void sim_paper002(benchmark::State& state, bool with_load_simulator) {
     state.SkipWithError(rig::config::report(*doc.context).c_str());
     return;
   }
-  rig::Sample sample;
-  rig::CommandSet cmd;
-  cmd.station.hydraulics = rig::Hydraulics::high;
-  (void)backend->write(cmd);
-  std::uint64_t k = 0;
-  for (auto _ : state) {
-    ++k;
-    sample.t_s = 1.0e-3 * static_cast<double>(k);
-    benchmark::DoNotOptimize(backend->read(sample));
-    cmd.ch[0].drive_speed_radps = 20.0 * std::sin(2.0 * M_PI * sample.t_s);
-    cmd.ch[1].valve_V = 0.5 * std::sin(2.0 * M_PI * sample.t_s);
-    benchmark::DoNotOptimize(backend->write(cmd));
-  }
-  const double virtual_s = 1.0e-3 * static_cast<double>(state.iterations());
-  state.counters["rtf"] = benchmark::Counter(virtual_s, benchmark::Counter::kIsRate);
+  step_sim(state, *backend, [](double t_s, rig::CommandSet& cmd) {
+    cmd.ch[0].drive_speed_radps = 20.0 * std::sin(2.0 * M_PI * t_s);
+    cmd.ch[1].valve_V = 0.5 * std::sin(2.0 * M_PI * t_s);
+  });
 }
 
 BENCHMARK_CAPTURE(sim_paper002, eha, false);

@@ -14,11 +14,12 @@ The telemetry has one record per cycle, so the RPDO1 sequence and the telemetry 
 by order (an offset for the frames before the first record), and every position the loop saw
 must be one the drive sent in TPDO2, in the order it sent them. Exit 0 when every check holds.
 """
-import csv
 import json
 import math
 import re
 import sys
+
+from vm_checks import check, check_clean_run, read_telemetry, verdict
 
 NODE = 1
 SYNC_ID = 0x080
@@ -37,15 +38,6 @@ CW_SHUTDOWN, CW_SWITCH_ON, CW_ENABLE = 0x06, 0x07, 0x0F
 CW_QUICK_STOP, CW_DISABLE_VOLTAGE = 0x02, 0x00
 
 FRAME = re.compile(r"^\((\d+\.\d+)\)\s+\S+\s+([0-9A-Fa-f]+)#([0-9A-Fa-f]*)\s*$")
-
-failures = []
-
-
-def check(ok, what):
-    print(("ok: " if ok else "FAIL: ") + what)
-    if not ok:
-        failures.append(what)
-
 
 # candump -d reports its socket's receive-queue overflows between the frames.
 DROPCOUNT = re.compile(r"^DROPCOUNT: .*\(total drops (\d+)\)")
@@ -84,23 +76,6 @@ def runs(values):
 def is_subsequence(wanted, seq):
     it = iter(seq)
     return all(any(v == w for v in it) for w in wanted)
-
-
-def read_telemetry(run_dir):
-    with open(f"{run_dir}/telemetry.csv") as f:
-        return list(csv.DictReader(line for line in f if not line.startswith("#")))
-
-
-def check_run(run_dir):
-    with open(f"{run_dir}/metrics.json") as f:
-        metrics = json.load(f)
-    info = metrics["info"]
-    check(info["backend"] == "socketcan" and info["clock"] == "real",
-          f"socketcan backend on the real clock (backend {info['backend']}, clock {info['clock']})")
-    check(metrics["faults"] == [], f"no fault latched (faults {metrics['faults']})")
-    check(info["final_state"] == "SAFE", f"final state SAFE ({info['final_state']})")
-    check(metrics["dropped_records"] == 0, f"no telemetry dropped ({metrics['dropped_records']})")
-    return metrics
 
 
 def check_sync(syncs, rows):
@@ -239,15 +214,14 @@ def main(can_log, run_dir):
     syncs = [t for t, cob, _ in frames[first:] if cob == SYNC_ID]
     print(f"  {len(syncs)} SYNC, {len(rpdos)} RPDO1, {len(tpdo1)} TPDO1, {len(tpdo2)} TPDO2")
 
-    check_run(run_dir)
+    check_clean_run(run_dir, "socketcan")
     rows = read_telemetry(run_dir)
     check_sync(syncs, rows)
     check_state_walk(rpdos, tpdo1)
     check_velocities(rpdos, rows)
     check_positions(tpdo2, rows)
     check_tracking(rows, run_dir)
-    print(f"{len(failures)} failure(s)")
-    return 1 if failures else 0
+    return verdict()
 
 
 if __name__ == "__main__":

@@ -8,10 +8,11 @@ before it writes, so every cycle's load cell must be the previous cycle's valve 
 force scaling G = 1000 N/V, to within a count of the 16-bit converter. That ties the whole
 telemetry record to the real driver, cycle by cycle. Exit 0 when every check holds; 1 otherwise.
 """
-import csv
 import json
 import math
 import sys
+
+from vm_checks import check, check_clean_run, read_telemetry, verdict
 
 GAIN_N_PER_V = 1000.0  # hal.daq.channels[0].inputs.force.scaling.gain
 COUNT_V = 20.0 / 65535  # one count of the +/-10 V range
@@ -19,24 +20,8 @@ PERIOD_S = 0.001
 RUN_S = 3.0  # run.duration_s
 AMPLITUDE_N = 2000.0
 
-failures = []
-
-
-def check(ok, what):
-    print(("ok: " if ok else "FAIL: ") + what)
-    if not ok:
-        failures.append(what)
-
-
 def main(run_dir):
-    with open(f"{run_dir}/metrics.json") as f:
-        metrics = json.load(f)
-    info = metrics["info"]
-    check(info["backend"] == "daq" and info["clock"] == "real",
-          f"daq backend on the real clock (backend {info['backend']}, clock {info['clock']})")
-    check(metrics["faults"] == [], f"no fault latched (faults {metrics['faults']})")
-    check(info["final_state"] == "SAFE", f"final state SAFE ({info['final_state']})")
-    check(metrics["dropped_records"] == 0, f"no telemetry dropped ({metrics['dropped_records']})")
+    metrics = check_clean_run(run_dir, "daq")
 
     with open(f"{run_dir}/events.jsonl") as f:
         events = [json.loads(line) for line in f if line.strip()]
@@ -53,8 +38,7 @@ def main(run_dir):
         elapsed = stop["t_s"] - start["t_s"]
         check(abs(elapsed - RUN_S) <= 0.05 * RUN_S, f"RUNNING lasted {elapsed:.3f} s of {RUN_S} s")
 
-    with open(f"{run_dir}/telemetry.csv") as f:
-        rows = list(csv.DictReader(line for line in f if not line.startswith("#")))
+    rows = read_telemetry(run_dir)
     check(len(rows) == metrics["cycles"], f"{len(rows)} telemetry records, one per cycle")
     # t_s is a cycle's deadline, latency_us how late it woke: their sum is when it really ran.
     # The policy is catch_up (TCG wakes 1-12 ms late), so the count of cycles over the wall time
@@ -78,8 +62,7 @@ def main(run_dir):
     check(rmse < 0.05 * AMPLITUDE_N, f"force tracks the sine: RMSE {rmse:.1f} N < 5 % of {AMPLITUDE_N} N")
     peak = max((abs(float(r["force.valve_V"])) for r in running_rows), default=0.0)
     check(1.5 < peak < 2.5, f"the loop drove the valve to about 2 V (peak {peak:.3f} V)")
-    print(f"{len(failures)} failure(s)")
-    return 1 if failures else 0
+    return verdict()
 
 
 if __name__ == "__main__":
