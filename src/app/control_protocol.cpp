@@ -88,15 +88,26 @@ std::string_view name(ErrorCode c) noexcept {
 }
 
 std::string one_line(const telemetry::JsonWriter& w) {
+  // Outside strings JsonWriter adds only newlines, indentation and the space after a key's
+  // colon; inside them every quote is escaped, so a quote not preceded by a backslash toggles.
   const std::string& in = w.str();
   std::string out;
   out.reserve(in.size());
+  bool in_string = false;
   for (std::size_t i = 0; i < in.size(); ++i) {
-    if (in[i] != '\n') {
-      out += in[i];
+    const char c = in[i];
+    if (in_string) {
+      out += c;
+      if (c == '\\' && i + 1 < in.size()) {
+        out += in[++i];
+      } else if (c == '"') {
+        in_string = false;
+      }
       continue;
     }
-    while (i + 1 < in.size() && in[i + 1] == ' ') ++i;
+    if (c == '\n' || c == ' ') continue;
+    if (c == '"') in_string = true;
+    out += c;
   }
   return out;
 }

@@ -61,7 +61,7 @@ struct Parsed {
 // The members of `w`'s finished top-level object as ",\"k\": v,..." on one line ("" when the
 // object is empty), to append after a reply's fixed head.
 [[nodiscard]] std::string members(const telemetry::JsonWriter& w);
-// `w`'s output on one line (JsonWriter indents; its strings never hold a raw newline).
+// `w`'s output on one line without insignificant whitespace.
 [[nodiscard]] std::string one_line(const telemetry::JsonWriter& w);
 
 // Reply lines, newline included. `fields` is members() output or hand-made ",\"k\":v".

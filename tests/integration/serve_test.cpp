@@ -19,6 +19,7 @@
 #include <thread>
 #include <vector>
 
+#include "app/control_protocol.hpp"
 #include "support/as_unprivileged.hpp"
 
 namespace rig {
@@ -428,6 +429,72 @@ TEST_F(ServeTest, RigctlScriptedOperatorSession) {
   ss << err.rdbuf();
   EXPECT_NE(ss.str().find("nope.sock"), std::string::npos);
   EXPECT_NE(ss.str().find("rigd serve"), std::string::npos);
+}
+
+TEST(ControlProtocol, RepliesAreOneLineAndKeepStringsIntact) {
+  telemetry::JsonWriter w;
+  w.begin_object().field("msg", std::string_view("a \"quoted\" word,\n two  spaces"));
+  w.key("list").begin_array().value(1.5).value(std::string_view("x y")).end_array().end_object();
+  const std::string line = app::protocol::ok_reply("\"id 1\"", app::protocol::members(w));
+  ASSERT_EQ(line.find('\n'), line.size() - 1);  // one line, newline-terminated
+  const YAML::Node back = YAML::Load(line);
+  EXPECT_EQ(back["id"].as<std::string>(), "id 1");
+  EXPECT_EQ(back["msg"].as<std::string>(), "a \"quoted\" word,\n two  spaces");
+  EXPECT_EQ(back["list"][1].as<std::string>(), "x y");
+  EXPECT_EQ(line.find(": "), std::string::npos);  // no insignificant whitespace
+}
+
+TEST(ControlProtocol, IdsOfEveryJsonTypeComeBackAsSent) {
+  for (const std::string id :
+       {"7", "-3", "2.5", "\"abc\"", "\"12\"", "true", "null", "[1,\"a\"]", "{\"k\":false}"}) {
+    const auto p = app::protocol::parse_request("{\"v\":1,\"id\":" + id + ",\"cmd\":\"status\"}");
+    ASSERT_TRUE(p.request.has_value()) << id;
+    EXPECT_EQ(p.request->id_json, id);
+  }
+  EXPECT_TRUE(app::protocol::parse_request("\"just a string\"").error.has_value());
+  EXPECT_TRUE(app::protocol::parse_request("{\"v\":1}").error.has_value());  // no cmd
+}
+
+// rigd serve that cannot start: its exit code and what it says, with the rig file's text.
+struct Refusal {
+  int code;
+  std::string err;
+};
+Refusal serve_refusal(const std::string& name, const std::string& serve_yaml) {
+  const fs::path dir = fs::temp_directory_path() / ("rigd_serve_refusal_" + name);
+  fs::create_directories(dir);
+  std::ifstream in(RIG_SOURCE_DIR "/config/sim.yaml");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  std::string yaml = ss.str();
+  const auto at = yaml.find("plant: rigs/");
+  yaml.replace(at, 12, "plant: " RIG_SOURCE_DIR "/config/rigs/");
+  std::ofstream(dir / "rig.yaml") << yaml << "\nserve:\n" << serve_yaml;
+  const std::string command = RIG_BINARY_DIR "/src/app/rigd serve --config " +
+                              (dir / "rig.yaml").string() + " 2>" + (dir / "err").string();
+  const int status = std::system(command.c_str());
+  std::ifstream err(dir / "err");
+  std::stringstream es;
+  es << err.rdbuf();
+  fs::remove_all(dir);
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, es.str()};
+}
+
+TEST(ServeStartup, AMissingGroupIsAnErrorNamingIt) {
+  const auto sock = (fs::temp_directory_path() / "rigd_serve_refusal.sock").string();
+  const Refusal r = serve_refusal(
+      "group", "  socket: {path: " + sock + ", operators_group: no-such-group-rigd}\n");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("no-such-group-rigd"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(sock));
+}
+
+TEST(ServeStartup, BadServeKeysAreConfigErrorsWithTheirLocation) {
+  const Refusal r = serve_refusal("keys", "  socket: {mode: \"0999\"}\n  log_lvl: info\n");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("rig.yaml:"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("serve.socket.mode"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("log_lvl"), std::string::npos) << r.err;
 }
 
 }  // namespace
