@@ -73,6 +73,8 @@ if(RIG_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
 endif()
+# rigd-schema and its CI checks (after enable_testing, so that its tests register).
+add_subdirectory(tools)
 if(RIG_BUILD_BENCHMARKS)
   add_subdirectory(tests/bench)
 endif()

@@ -3,6 +3,8 @@
 // far-end motions and the sim's injected disturbances alike.
 
 #include <memory>
+#include <string>
+#include <vector>
 
 #include "rig/config.hpp"
 #include "rig/trajectory.hpp"
@@ -13,5 +15,8 @@ namespace rig::reference {
 // on error a usable placeholder (a constant 0) is still returned so reading can go on.
 // Types: constant, sine, tanh_step, chirp, multisine, ramps, csv, random.
 std::unique_ptr<Trajectory> make(config::Reader& r);
+
+// The registered type names (the JSON Schema generator enumerates them).
+std::vector<std::string> types();
 
 }  // namespace rig::reference

@@ -103,10 +103,7 @@ std::vector<std::string> self_and_ancestors(const std::string& dotted) {
 
 Reader::Reader(YAML::Node node, std::string file, std::string path,
                std::shared_ptr<LoadContext> ctx)
-    : node_(std::move(node)),
-      file_(std::move(file)),
-      path_(std::move(path)),
-      ctx_(std::move(ctx)) {
+    : node_(std::move(node)), file_(std::move(file)), path_(std::move(path)), ctx_(std::move(ctx)) {
   if (ctx_ && ctx_->recorder && path_.empty()) record_ = ctx_->recorder->begin_document(file_);
 }
 
@@ -203,7 +200,8 @@ double Reader::number(std::string_view key, Range range, std::optional<double> f
     auto d = declaration(key, !fallback);
     d.kind = SchemaKind::number;
     d.range = range;
-    if (fallback) d.fallback = Json(*fallback);
+    // JSON has no inf/NaN: such a default ("forever", "the kind's own") is described nowhere.
+    if (fallback && std::isfinite(*fallback)) d.fallback = Json(*fallback);
     record(std::move(d));
   }
   const auto found = value(key, !fallback);
@@ -300,7 +298,9 @@ std::vector<double> Reader::numbers(std::string_view key, Range range, std::size
     if (fallback) {
       Json list = Json::array();
       for (const double v : *fallback) list.push_back(Json(v));
-      d.fallback = std::move(list);
+      if (std::all_of(fallback->begin(), fallback->end(),
+                      [](double v) { return std::isfinite(v); }))
+        d.fallback = std::move(list);
     }
     record(std::move(d));
   }

@@ -51,4 +51,10 @@ std::unique_ptr<Trajectory> make(config::Reader& r) {
   return std::make_unique<Constant>(0.0);
 }
 
+std::vector<std::string> types() {
+  std::vector<std::string> names;
+  for (const auto& m : kMakers) names.emplace_back(m.type);
+  return names;
+}
+
 }  // namespace rig::reference

@@ -1,0 +1,128 @@
+#!/usr/bin/python3
+"""Validates rigd's shipped YAML against the generated JSON Schemas in config/.
+
+  check_schema.py SOURCE_DIR             every shipped file validates (rig, scenario, plant)
+  check_schema.py SOURCE_DIR --negative  a misspelt key and an out-of-range number are refused
+
+Files are parsed as YAML 1.2, as yaml-cpp and VS Code's YAML extension do: PyYAML alone (1.1)
+would read `1e-3` as a string and `on` as a boolean.
+"""
+import copy
+import json
+import pathlib
+import re
+import sys
+
+import jsonschema
+import yaml
+
+
+class Yaml12Loader(yaml.SafeLoader):
+    pass
+
+
+# YAML 1.2 core schema floats (1e-3, .5, -.inf) and booleans (true/false only).
+Yaml12Loader.yaml_implicit_resolvers = {
+    k: [(tag, rx) for tag, rx in v if tag not in ("tag:yaml.org,2002:float", "tag:yaml.org,2002:bool")]
+    for k, v in yaml.SafeLoader.yaml_implicit_resolvers.items()
+}
+Yaml12Loader.add_implicit_resolver(
+    "tag:yaml.org,2002:float",
+    re.compile(r"^[-+]?(\.[0-9]+|[0-9]+(\.[0-9]*)?)([eE][-+]?[0-9]+)?$|^[-+]?\.(inf|Inf|INF)$|^\.(nan|NaN|NAN)$"),
+    list("-+0123456789."),
+)
+Yaml12Loader.add_implicit_resolver("tag:yaml.org,2002:bool", re.compile(r"^(true|True|TRUE|false|False|FALSE)$"),
+                                   list("tTfF"))
+# An integer-looking value resolved as float above is still an int.
+Yaml12Loader.add_implicit_resolver("tag:yaml.org,2002:int", re.compile(r"^[-+]?[0-9]+$"), list("-+0123456789"))
+for k in list(Yaml12Loader.yaml_implicit_resolvers):
+    # ints first so "10" stays an int
+    Yaml12Loader.yaml_implicit_resolvers[k].sort(key=lambda e: e[0] != "tag:yaml.org,2002:int")
+
+REGENERATE = "build/tools/rigd-schema --write config  (then commit config/*.schema.json)"
+
+
+def load(path):
+    with open(path) as f:
+        return yaml.load(f, Loader=Yaml12Loader)
+
+
+def validators(src):
+    out = {}
+    for kind, name in (("rig", "rigd.schema.json"), ("scenario", "rigd-scenario.schema.json"),
+                       ("plant", "rigd-plant.schema.json")):
+        schema = json.loads((src / "config" / name).read_text())
+        jsonschema.Draft7Validator.check_schema(schema)
+        out[kind] = jsonschema.Draft7Validator(schema)
+    return out
+
+
+def shipped(src):
+    for sub in ("config", "config/hardware", "config/scenarios", "tests/vm", "config/rigs"):
+        for p in sorted((src / sub).glob("*.yaml")):
+            yield p
+
+
+def kind_of(path, doc):
+    if path.parent.name == "rigs":
+        return "plant"  # included by rig files as hal.sim.channels[i].plant
+    return "scenario" if isinstance(doc, dict) and "variants" in doc else "rig"
+
+
+def errors(validator, doc):
+    return ["/".join(map(str, e.absolute_path)) + ": " + e.message for e in validator.iter_errors(doc)]
+
+
+def check_all(src, v):
+    failed = 0
+    for p in shipped(src):
+        doc = load(p)
+        kind = kind_of(p, doc)
+        errs = errors(v[kind], doc)
+        print(("FAIL " if errs else "ok   ") + kind.ljust(8) + str(p.relative_to(src)))
+        for e in errs[:20]:
+            print("       " + e)
+        failed += bool(errs)
+    if failed:
+        print(f"{failed} shipped file(s) do not validate. If the Reader now declares new keys, "
+              f"regenerate the schemas: {REGENERATE}")
+    return 1 if failed else 0
+
+
+def check_negative(src, v):
+    base = load(src / "config" / "sim.yaml")
+    assert not errors(v["rig"], base), "config/sim.yaml must validate before it is broken"
+    status = 0
+
+    misspelt = copy.deepcopy(base)
+    ctl = misspelt["channels"][0]["controller"]
+    key = next(k for k in ctl if k != "type")
+    ctl[key + "x"] = ctl.pop(key)
+    if not errors(v["rig"], misspelt):
+        print(f"FAIL: channels[0].controller.{key}x (misspelt {key}) was accepted")
+        status = 1
+
+    out_of_range = copy.deepcopy(base)
+    out_of_range["channels"][0]["valve_limit_V"] = 25.0  # the Reader's range is (0, 10] V
+    if not errors(v["rig"], out_of_range):
+        print("FAIL: channels[0].valve_limit_V = 25 (range (0, 10]) was accepted")
+        status = 1
+
+    unknown_type = copy.deepcopy(base)
+    unknown_type["channels"][0]["controller"]["type"] = "no_such_controller"
+    if not errors(v["rig"], unknown_type):
+        print("FAIL: an unknown controller type was accepted")
+        status = 1
+    if status == 0:
+        print("ok: misspelt key, out-of-range number and unknown controller type are all refused")
+    return status
+
+
+def main():
+    src = pathlib.Path(sys.argv[1])
+    v = validators(src)
+    return check_negative(src, v) if "--negative" in sys.argv[2:] else check_all(src, v)
+
+
+if __name__ == "__main__":
+    sys.exit(main())
