@@ -21,7 +21,8 @@ ServeBridge::ServeBridge(safety::EventSink& forward, double period_s, std::size_
     : forward_(forward),
       channels_(channels),
       status_every_(every(period_s, kStatusRate_Hz)),
-      tap_every_(every(period_s, kTapRate_Hz)) {}
+      tap_every_(every(period_s, kTapRate_Hz)),
+      idle_every_(every(period_s, 1.0)) {}
 
 bool ServeBridge::push(const safety::Event& e) noexcept {
   const bool decision =
@@ -61,6 +62,10 @@ void ServeBridge::after_step(const rt::Cycle& cycle, const telemetry::Record& re
     in_flight_ = false;
     (void)outcomes_.try_push({current_.token, current_.command, false, cycle.state(), cycle.state(),
                               "the cycle did not judge the command"});
+  }
+  if (writer_ != nullptr &&
+      (cycle.state() != safety::StationState::safe || record.cycle % idle_every_ == 0)) {
+    (void)writer_->push(record);
   }
   if (tap_on_.load(std::memory_order_relaxed) && record.cycle % tap_every_ == 0) {
     if (!tap_.try_push(record)) tap_dropped_.fetch_add(1, std::memory_order_relaxed);

@@ -7,7 +7,10 @@
 //   RT: the supervisor's command_accepted/command_refused event for it --> SPSC outcome queue
 //   RT: every status_every cycles, after_step() publishes a StatusSnapshot through a seqlock
 //   RT: while someone subscribes, every tap_every-th Record --> SPSC tap ring (decimated to at
-//       most kTapRate_Hz, so the copy costs the RT thread ~nothing)
+//       most kTapRate_Hz, so the copy costs the RT thread ~nothing). The tap is fed here, not
+//       from the telemetry writer's thread, because the writer has no consumer hook yet.
+//   RT: the telemetry file's records: every cycle outside SAFE, one a second in SAFE (a daemon
+//       idles in SAFE for days; at ~300 bytes a row, 1 kHz would be 1 GB an hour of nothing).
 //
 // The bridge is also the cycle's EventSink: it forwards every event to the event log and reads
 // the decision of the operator command in flight from the supervisor's own report of it, so a
@@ -25,6 +28,7 @@
 #include "safety/interlock.hpp"
 #include "telemetry/record.hpp"
 #include "telemetry/spsc_ring.hpp"
+#include "telemetry/writer.hpp"
 
 namespace rig::app {
 
@@ -77,6 +81,8 @@ class ServeBridge final : public rt::CycleHook, public safety::EventSink {
 
   // Non-RT, before the loop starts: the loop whose stats the snapshots carry.
   void set_loop(const rt::Loop& loop) noexcept { loop_ = &loop; }
+  // Non-RT, before the loop starts: where the records go (give the Cycle no writer of its own).
+  void set_telemetry(telemetry::Writer* writer) noexcept { writer_ = writer; }
 
   // --- the socket thread (the single producer / consumer of these queues) ---
   // False when the queue is full (a burst of 64 commands within one cycle).
@@ -105,9 +111,11 @@ class ServeBridge final : public rt::CycleHook, public safety::EventSink {
 
   safety::EventSink& forward_;
   const rt::Loop* loop_ = nullptr;
+  telemetry::Writer* writer_ = nullptr;
   std::size_t channels_;
   std::uint64_t status_every_;
   std::uint64_t tap_every_;
+  std::uint64_t idle_every_;
 
   telemetry::SpscRing<OperatorRequest> requests_{64};
   telemetry::SpscRing<CommandOutcome> outcomes_{64};

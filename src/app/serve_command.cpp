@@ -187,8 +187,8 @@ int serve_command(const ServeOptions& options) {
   safety::OutputGate gate;
   safety::Heartbeat heartbeat;
   rt::CycleIo io;
-  io.telemetry = &writer;
-  io.events = &bridge;
+  io.events = &bridge;  // the bridge forwards to the event log and feeds the writer
+  bridge.set_telemetry(&writer);
   io.gate = &gate;
   io.heartbeat = &heartbeat;
   rt::Cycle cycle(

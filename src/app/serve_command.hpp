@@ -6,8 +6,8 @@
 // SIGTERM/SIGINT: hydraulics off, the loop ends, outputs safe, exit 0.
 //
 // Telemetry: one session per daemon start, out_dir/<UTC start time>/ (telemetry.csv,
-// events.jsonl), every cycle the daemon runs, idle SAFE cycles included (at the configured
-// telemetry.decimation): the record of what the rig did is the whole time it was powered.
+// events.jsonl): every cycle outside SAFE, one record a second in SAFE (ServeBridge), then the
+// configured telemetry.decimation.
 
 #include <optional>
 #include <string>

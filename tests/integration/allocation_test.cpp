@@ -119,6 +119,11 @@ TEST(RealTimePath, ServeCommandDrainAndStatusPublishAllocateNothing) {
   setup.plan.duration_s = 1e6;
   safety::EventLog events(4096);
   app::ServeBridge bridge(events, setup.loop.period_s, setup.channels.size());
+  telemetry::Writer writer(
+      telemetry::Columns({{setup.channels[0].name, setup.channels[0].controlled, {}}}), 1 << 14, 1);
+  const auto csv = std::filesystem::temp_directory_path() / "rigd_serve_alloc_test.csv";
+  ASSERT_TRUE(writer.start(csv, {}).ok);
+  bridge.set_telemetry(&writer);
   rt::CycleIo io{nullptr, &bridge, nullptr, nullptr, nullptr, nullptr};
   rt::Cycle cycle(*setup.backend, setup.channels, io, setup.plan,
                   {telemetry::Window{0.0, 1e9, false}});
@@ -161,6 +166,11 @@ TEST(RealTimePath, ServeCommandDrainAndStatusPublishAllocateNothing) {
   const app::StatusSnapshot s = bridge.status();
   EXPECT_EQ(s.state, safety::StationState::running);
   EXPECT_GE(bridge.status_version(), 40u);
+  writer.stop();
+  // 100 + 300 SAFE cycles at one record a second, then 2900 out of SAFE, every one.
+  EXPECT_GE(writer.written(), 2900u);
+  EXPECT_LE(writer.written(), 2900u + 2u);
+  std::filesystem::remove(csv);
   setup.backend->close();
 }
 
