@@ -215,13 +215,17 @@ TEST_F(ServeTest, StatusReportsStateLoopStatsChannelsAndLimits) {
   EXPECT_EQ(str(limits[0]["quantity"]), "force_N");
   EXPECT_DOUBLE_EQ(limits[0]["upper"].as<double>(), 12000.0);
   EXPECT_DOUBLE_EQ(first["period_s"].as<double>(), 1e-3);
-  // The loop runs on the real clock: 200 ms later it has done about 200 more cycles.
+  // The loop runs on the real clock: every millisecond between the two snapshots is a cycle
+  // run or a tick skipped (overrun policy skip). Snapshots are published every 20 cycles.
+  const auto t0 = std::chrono::steady_clock::now();
   std::this_thread::sleep_for(200ms);
   const YAML::Node second = c.ask(cmd("status"));
-  const double dcycles =
-      second["loop"]["cycles"].as<double>() - first["loop"]["cycles"].as<double>();
-  EXPECT_GT(dcycles, 120.0);
-  EXPECT_LT(dcycles, 280.0);
+  const double elapsed_ms =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  const auto ticks = [](const YAML::Node& s) {
+    return s["loop"]["cycles"].as<double>() + s["loop"]["skipped_ticks"].as<double>();
+  };
+  EXPECT_NEAR(ticks(second) - ticks(first), elapsed_ms, 0.2 * elapsed_ms + 25.0);
   EXPECT_GE(second["loop"]["latency_us"]["max"].as<double>(),
             second["loop"]["latency_us"]["p99"].as<double>());
   EXPECT_GE(second["loop"]["latency_us"]["p99"].as<double>(),
