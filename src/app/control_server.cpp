@@ -315,8 +315,14 @@ void ControlServer::command(Client& c, const std::string& id, const std::string&
     return;
   }
   if (!command) {
-    send(c, protocol::error_reply(id, ErrorCode::not_implemented,
-                                  cmd + " is not implemented yet by this rigd"));
+    const auto h = handlers_.find(cmd);
+    if (h == handlers_.end()) {
+      send(c, protocol::error_reply(id, ErrorCode::not_implemented,
+                                    cmd + " is not implemented yet by this rigd"));
+      return;
+    }
+    const HandlerResult r = h->second(body);
+    send(c, r.ok ? protocol::ok_reply(id, r.fields) : protocol::error_reply(id, r.code, r.message));
     return;
   }
   if (cmd == "start") {

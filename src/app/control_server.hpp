@@ -17,6 +17,7 @@
 #include <string>
 #include <vector>
 
+#include "app/control_protocol.hpp"
 #include "app/event_feed.hpp"
 #include "app/peer_auth.hpp"
 #include "app/serve_bridge.hpp"
@@ -68,6 +69,18 @@ class ControlServer {
 
   [[nodiscard]] std::size_t clients() const noexcept { return clients_.size(); }
 
+  // The seam for reload and set (live retune): a handler runs on the socket thread, for
+  // operators only, and answers with the reply's extra members (protocol::members()) or an
+  // error. Without one registered, the command answers not_implemented. Register before run().
+  struct HandlerResult {
+    bool ok = true;
+    std::string fields;                                            // when ok
+    protocol::ErrorCode code = protocol::ErrorCode::bad_argument;  // when not
+    std::string message;
+  };
+  using Handler = std::function<HandlerResult(const YAML::Node& request)>;
+  void on(const std::string& cmd, Handler handler) { handlers_[cmd] = std::move(handler); }
+
  private:
   struct Subscription;
   struct Client;
@@ -104,6 +117,7 @@ class ControlServer {
     std::string id_json;
   };
   std::map<std::uint64_t, Pending> pending_;  // token -> who asked
+  std::map<std::string, Handler> handlers_;   // reload, set
 };
 
 }  // namespace rig::app

@@ -127,6 +127,13 @@ int serve_command(const ServeOptions& options) {
   set_up_logging(level);
   ServeConfig serve = setup.serve;
   if (options.socket_path) serve.socket_path = *options.socket_path;
+  if (setup.clock == ClockKind::virtual_time) {
+    // load_rig chose the heartbeat watchdog's default for the clock the file names.
+    spdlog::warn(
+        "{}: run.clock is virtual, but serve runs on the real clock; the heartbeat "
+        "watchdog keeps {} s (set watchdog.heartbeat_timeout_s, or run.clock: real)",
+        setup.source, setup.watchdog.timeout_s);
+  }
   setup.clock = ClockKind::real_time;  // a daemon drives a rig in real time, whatever run says
 
   if (const auto opened = setup.backend->open(); !opened) {

@@ -9,6 +9,7 @@
 #include <unistd.h>
 #include <yaml-cpp/yaml.h>
 
+#include <atomic>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -20,6 +21,7 @@
 #include <vector>
 
 #include "app/control_protocol.hpp"
+#include "app/control_server.hpp"
 #include "support/as_unprivileged.hpp"
 
 namespace rig {
@@ -457,6 +459,39 @@ TEST(ControlProtocol, IdsOfEveryJsonTypeComeBackAsSent) {
   }
   EXPECT_TRUE(app::protocol::parse_request("\"just a string\"").error.has_value());
   EXPECT_TRUE(app::protocol::parse_request("{\"v\":1}").error.has_value());  // no cmd
+}
+
+// The live-retune seam, in process: a registered handler answers its command, the other
+// off-RT command still says not_implemented.
+TEST(ControlServer, RegisteredHandlerAnswersItsCommand) {
+  struct Discard final : safety::EventSink {
+    bool push(const safety::Event&) noexcept override { return true; }
+  } discard;
+  app::ServeBridge bridge(discard, 1e-3, 1);
+  app::EventFeed feed;
+  app::ControlServer server(bridge, feed, {}, {});
+  app::ServeConfig config;
+  config.socket_path = (fs::temp_directory_path() / "rigd_handler_test.sock").string();
+  ASSERT_TRUE(server.open(config).ok);
+  std::string seen_key;
+  server.on("set", [&seen_key](const YAML::Node& request) {
+    seen_key = request["key"].as<std::string>();
+    return app::ControlServer::HandlerResult{true, ",\"applied\":true", {}, {}};
+  });
+  std::atomic<bool> running{true};
+  std::thread t([&] { server.run([&] { return running.load(); }); });
+  {
+    Client c(config.socket_path);
+    const YAML::Node r = c.ask(cmd("set", ",\"key\":\"channels.0.controller.kp\",\"value\":\"1\""));
+    EXPECT_TRUE(ok(r)) << r;
+    EXPECT_EQ(str(r["applied"]), "true");
+    EXPECT_EQ(code(c.ask(cmd("reload"))), "not_implemented");
+  }
+  running = false;
+  t.join();
+  server.close();
+  EXPECT_EQ(seen_key, "channels.0.controller.kp");
+  EXPECT_FALSE(fs::exists(config.socket_path));
 }
 
 // rigd serve that cannot start: its exit code and what it says, with the rig file's text.
