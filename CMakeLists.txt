@@ -82,5 +82,13 @@ if(RIG_BUILD_FUZZERS)
   add_subdirectory(tests/fuzz)
 endif()
 
-install(DIRECTORY config/ DESTINATION ${CMAKE_INSTALL_SYSCONFDIR}/rigd/examples
-        FILES_MATCHING PATTERN "*.yaml" PATTERN "*.csv")
+# /etc/rigd (GNUInstallDirs' FULL_SYSCONFDIR: /etc for the /usr prefix): the service's rig file
+# with the plant files it names, and every shipped configuration as an example.
+set(RIG_CONFDIR ${CMAKE_INSTALL_FULL_SYSCONFDIR}/rigd)
+install(FILES config/rigd.yaml DESTINATION ${RIG_CONFDIR})
+install(DIRECTORY config/rigs DESTINATION ${RIG_CONFDIR})
+install(DIRECTORY config/ DESTINATION ${RIG_CONFDIR}/examples
+        FILES_MATCHING PATTERN "*.yaml" PATTERN "*.csv" PATTERN "*.json")
+install(FILES README.md DESTINATION ${CMAKE_INSTALL_DOCDIR})
+add_subdirectory(systemd)
+include(cmake/packaging.cmake)

@@ -53,6 +53,8 @@ endif()
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/vm/CMakeLists.txt)
   add_subdirectory(vm)
 endif()
+# The installed tree and the .deb (tests/install, label install).
+add_subdirectory(install)
 
 # Every shipped rig configuration and scenario must validate (plant files under config/rigs are read
 # through them).

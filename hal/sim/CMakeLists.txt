@@ -14,3 +14,4 @@ target_link_libraries(rig_hal_sim PUBLIC rig::core rig::hal_canopen Eigen3::Eige
 # (the VM test's drive on vcan0); see hal/sim/tools/rigd_sim_drive.cpp.
 add_executable(rigd-sim-drive ${CMAKE_CURRENT_SOURCE_DIR}/tools/rigd_sim_drive.cpp)
 target_link_libraries(rigd-sim-drive PRIVATE rig::hal_sim rig::hal_socketcan rig_warnings)
+install(TARGETS rigd-sim-drive RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
