@@ -7,6 +7,8 @@
 #include <cerrno>
 #include <cstring>
 
+#include "rt/rt_group_sched.hpp"
+
 namespace rig::rt {
 
 namespace {
@@ -20,8 +22,12 @@ SetupResult configure_sched_fifo(int priority) {
   param.sched_priority = priority;
   const int err = pthread_setschedparam(pthread_self(), SCHED_FIFO, &param);
   if (err != 0) {
-    return SetupResult::failure("SCHED_FIFO priority " + std::to_string(priority) + " refused: " +
-                                errno_text(err) + " (needs CAP_SYS_NICE or LimitRTPRIO)");
+    // EPERM with the capability granted is the RT_GROUP_SCHED trap: say so when it is.
+    const std::string trap =
+        err == EPERM ? explain_rt_group_sched(filesystem_reader(), kernel_release()) : "";
+    return SetupResult::failure(
+        "SCHED_FIFO priority " + std::to_string(priority) + " refused: " + errno_text(err) +
+        (trap.empty() ? " (needs CAP_SYS_NICE or LimitRTPRIO)" : ": " + trap));
   }
   return SetupResult::success();
 }
