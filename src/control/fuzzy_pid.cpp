@@ -37,6 +37,7 @@ FuzzyPid::FuzzyPid(const FuzzyPidGains& gains, ControlledVariable controlled, Ac
 
 void FuzzyPid::reset(const ChannelSample& y) noexcept {
   integrator_ = 0.0;
+  bumpless_pending_ = false;
   internals_.fill(0.0);
   const double v = controlled_value(y, controlled_);
   measurement_rate_.reset(v);
@@ -66,7 +67,8 @@ StepStatus FuzzyPid::step(const StepInput& in, ChannelCommand& out) noexcept {
   const double ki = std::max(g_.ki + g_.dki_scale * fuzzy::infer(fuzzy::kDeltaKi, es, ecs), 0.0);
   const double kd = std::max(g_.kd + g_.dkd_scale * fuzzy::infer(fuzzy::kDeltaKd, es, ecs), 0.0);
 
-  const double i_k = integrator_ + ki * e * dt;
+  const double i_k =
+      bumpless_pending_ ? bumpless_output_ - (kp * e - kd * dy) : integrator_ + ki * e * dt;
   const double unsaturated = kp * e + i_k - kd * dy;
   const double command = saturate(unsaturated, g_.output_limit);
   const double i_next = i_k + std::min(g_.anti_windup_gain * dt, 1.0) * (command - unsaturated);
@@ -75,11 +77,20 @@ StepStatus FuzzyPid::step(const StepInput& in, ChannelCommand& out) noexcept {
     return StepStatus::error;
   }
   integrator_ = i_next;
+  bumpless_pending_ = false;
   error_rate_.commit(e, ec);
   measurement_rate_.commit(v, dy);
   internals_ = {kp, ki, kd, i_k, unsaturated};
   command_of(out, actuator_) = command;
   return StepStatus::ok;
+}
+
+void FuzzyPid::bumpless_from(double last_output, const ChannelSample& y,
+                             const ChannelReference& ref) noexcept {
+  (void)ref;  // the first step seeds the error filter from its own reference
+  reset(y);
+  bumpless_pending_ = std::isfinite(last_output);
+  bumpless_output_ = bumpless_pending_ ? last_output : 0.0;
 }
 
 std::span<const std::string_view> FuzzyPid::internal_names() const noexcept {

@@ -71,6 +71,12 @@ class FuzzyPid final : public Controller {
   [[nodiscard]] StepStatus step(const StepInput& in, ChannelCommand& out) noexcept override;
   [[nodiscard]] std::span<const std::string_view> internal_names() const noexcept override;
   void internals(std::span<double> out) const noexcept override;
+  // Bumpless takeover (controller.hpp), as Pid's: the filters restart at this cycle's values and
+  // the first step sets its integral to last_output - (Kp e - Kd dy/dt) with that step's
+  // scheduled gains, so its unsaturated command equals last_output.
+  [[nodiscard]] bool bumpless_capable() const noexcept override { return true; }
+  void bumpless_from(double last_output, const ChannelSample& y,
+                     const ChannelReference& ref) noexcept override;
 
  private:
   enum Internal : std::size_t { kKp, kKi, kKd, kI, kUnsaturated, kCount };
@@ -82,6 +88,8 @@ class FuzzyPid final : public Controller {
   FilteredDerivative measurement_rate_;
   double integrator_ = 0.0;
   bool primed_ = false;
+  bool bumpless_pending_ = false;
+  double bumpless_output_ = 0.0;
   std::array<double, kCount> internals_{};
 };
 

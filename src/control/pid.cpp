@@ -40,6 +40,7 @@ Pid::Pid(const PidGains& gains, ControlledVariable controlled, Actuator actuator
 
 void Pid::reset(const ChannelSample& y) noexcept {
   integrator_V_ = 0.0;
+  bumpless_pending_ = false;
   internals_.fill(0.0);
   const double v = controlled_value(y, controlled_);
   const double p_load = y.load_pressure_Pa();
@@ -74,8 +75,6 @@ StepStatus Pid::step(const StepInput& in, ChannelCommand& out) noexcept {
 
   const double e = r - v;
   const double p_V = g_.kp * e;
-  const double i_V =
-      std::clamp(integrator_V_ + g_.ki * e * dt, -g_.integrator_limit_V, g_.integrator_limit_V);
   const double rate = derivative_.peek(v, dt);
   const double d_V = -g_.kd * rate;
   const double ff_V = g_.kff * r_d1 + g_.velocity_ff * far_d1;
@@ -84,6 +83,9 @@ StepStatus Pid::step(const StepInput& in, ChannelCommand& out) noexcept {
     p_filtered = g_.delta_p_highpass_Hz > 0.0 ? delta_p_highpass_.peek(p_load, dt) : p_load;
   }
   const double dp_V = g_.delta_p_gain * p_filtered;
+  const double i_V = std::clamp(bumpless_pending_ ? bumpless_output_V_ - (p_V + d_V + ff_V - dp_V)
+                                                  : integrator_V_ + g_.ki * e * dt,
+                                -g_.integrator_limit_V, g_.integrator_limit_V);
 
   const double unsaturated_V = p_V + i_V + d_V + ff_V - dp_V;
   const double valve_V = saturate(unsaturated_V, g_.output_limit_V);
@@ -98,11 +100,22 @@ StepStatus Pid::step(const StepInput& in, ChannelCommand& out) noexcept {
   }
 
   integrator_V_ = i_next;
+  bumpless_pending_ = false;
   derivative_.commit(v, rate);
   if (uses_pressure) delta_p_highpass_.commit(p_load, p_filtered);
   internals_ = {p_V, i_V, d_V, ff_V, dp_V, unsaturated_V};
   command_of(out, actuator_) = valve_V;
   return StepStatus::ok;
+}
+
+void Pid::bumpless_from(double last_output, const ChannelSample& y,
+                        const ChannelReference& ref) noexcept {
+  // The first step reads the reference itself; only the measurement seeds state here.
+  (void)ref;
+  reset(y);
+  // A non-finite last command has nothing to continue: start like an arm instead.
+  bumpless_pending_ = std::isfinite(last_output);
+  bumpless_output_V_ = bumpless_pending_ ? last_output : 0.0;
 }
 
 std::span<const std::string_view> Pid::internal_names() const noexcept {

@@ -141,6 +141,15 @@ class Pid final : public Controller {
                                   : 0u;
   }
   void internals(std::span<double> out) const noexcept override;
+  // Bumpless takeover (controller.hpp). The filters restart at y (so the first step sees no
+  // derivative or high-pass transient), and that step back-calculates its integrator from the
+  // command it must continue: I = last_output - (p_V + d_V + ff_V - dp_V) with this step's
+  // terms under the new gains, clamped to +/- integrator_limit_V instead of accumulating
+  // ki e T. The first command equals last_output unless that clamp or the new output limit
+  // binds; from the second step on the law is the ordinary one.
+  [[nodiscard]] bool bumpless_capable() const noexcept override { return true; }
+  void bumpless_from(double last_output, const ChannelSample& y,
+                     const ChannelReference& ref) noexcept override;
 
   [[nodiscard]] double integrator_V() const noexcept { return integrator_V_; }
 
@@ -153,7 +162,9 @@ class Pid final : public Controller {
   FilteredDerivative derivative_;
   Highpass delta_p_highpass_;
   double integrator_V_ = 0.0;
-  bool primed_ = false;  // filters seeded with a finite measurement since reset
+  bool primed_ = false;            // filters seeded with a finite measurement since reset
+  bool bumpless_pending_ = false;  // the next step continues bumpless_output_V_
+  double bumpless_output_V_ = 0.0;
   std::array<double, kCount> internals_{};
 };
 

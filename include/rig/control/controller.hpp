@@ -61,6 +61,23 @@ class Controller {
   // though it is not a fault (e.g. a barrier-Lyapunov constraint reached); empty if none. Read
   // after the run; cleared by reset().
   [[nodiscard]] virtual std::string_view latched_warning() const noexcept { return {}; }
+
+  // Bumpless gain change (a `rigctl reload` that only retunes). A replacement controller, built
+  // off the RT thread from the edited file, takes over from the running one at the top of a
+  // cycle; before its first step() the RT thread calls bumpless_from() on it with the command
+  // the running controller last produced (after the loop's saturation) and this cycle's
+  // measurement and reference. A controller that implements it seeds its filters from `y` and
+  // sets its integrating state so that its first step() with the same y and ref returns
+  // last_output (as far as its own integrator limits allow), so the swap puts no step into the
+  // valve command. bumpless_capable() says whether it does; the reload planner refuses a live
+  // gain change to a controller that returns false (the change then needs SAFE state). RT.
+  [[nodiscard]] virtual bool bumpless_capable() const noexcept { return false; }
+  virtual void bumpless_from(double last_output, const ChannelSample& y,
+                             const ChannelReference& ref) noexcept {
+    (void)last_output;
+    (void)y;
+    (void)ref;
+  }
 };
 
 }  // namespace rig::control
