@@ -11,6 +11,7 @@
 #include "app/exit_codes.hpp"
 #include "app/fault_matrix.hpp"
 #include "app/hardware_commands.hpp"
+#include "app/plot_command.hpp"
 #include "app/run_command.hpp"
 #include "app/serve_command.hpp"
 
@@ -41,6 +42,10 @@ usage:
       takes operator commands on the control socket (serve.socket.path, default
       /run/rigd/rigd.sock; drive it with rigctl). Telemetry and events go to
       run.out_dir/<UTC start time>/. SIGTERM or SIGINT: hydraulics off, outputs safe, exit 0.
+  rigd plot RUN_DIR [--out DIR]
+      PNG figures of a run like the papers': reference and response, tracking error, command
+      (valve or drive speed) and controller internals per channel, from RUN_DIR/telemetry.csv
+      (needs python3-matplotlib); written to DIR (default RUN_DIR).
   rigd check-config FILE...
       Validates rig files and scenarios and prints every error (file:line:column: key: message).
   rigd safe-outputs --config FILE
@@ -140,6 +145,7 @@ int main_entry(int argc, char** argv) {
     return serve_command(options);
   }
   if (command == "fault-matrix") return fault_matrix_command(args);
+  if (command == "plot") return plot_command(args);
   if (command == "safe-outputs") return safe_outputs_command(args);
   if (command == "hwcheck") return hwcheck_command(args);
   if (command == "check-config" || command == "--check-config") {
