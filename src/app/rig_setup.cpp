@@ -173,4 +173,14 @@ RigSetup load_embedded_default(const std::vector<std::string>& overrides) {
                 telemetry::config_hash(text, overrides));
 }
 
+telemetry::Columns telemetry_columns(const RigSetup& setup) {
+  std::vector<telemetry::ChannelLayout> layout;
+  for (const auto& c : setup.channels) {
+    telemetry::ChannelLayout l{c.name, c.controlled, {}};
+    for (const auto name : c.controller->internal_names()) l.internal_names.emplace_back(name);
+    layout.push_back(std::move(l));
+  }
+  return telemetry::Columns(std::move(layout));
+}
+
 }  // namespace rig::app

@@ -15,6 +15,7 @@
 #include "rt/cycle.hpp"
 #include "rt/loop.hpp"
 #include "safety/heartbeat_monitor.hpp"
+#include "telemetry/columns.hpp"
 #include "telemetry/flight_recorder.hpp"
 #include "telemetry/telemetry_config.hpp"
 #include "telemetry/window.hpp"
@@ -53,5 +54,9 @@ RigSetup load_rig_text(const std::string& text, const std::string& name,
                        const std::vector<std::string>& overrides = {});
 // The configuration compiled into rigd (config/sim.yaml and the plant it names).
 RigSetup load_embedded_default(const std::vector<std::string>& overrides);
+
+// The telemetry columns of a setup's channels: each channel's signals and its controller's
+// internals (`rigd run` and `rigd serve` record the same table).
+telemetry::Columns telemetry_columns(const RigSetup& setup);
 
 }  // namespace rig::app

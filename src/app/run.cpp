@@ -29,16 +29,6 @@ struct ActiveRun {
 std::atomic<ActiveRun*> g_active{nullptr};
 static_assert(std::atomic<ActiveRun*>::is_always_lock_free);
 
-telemetry::Columns make_columns(const RigSetup& setup) {
-  std::vector<telemetry::ChannelLayout> layout;
-  for (const auto& c : setup.channels) {
-    telemetry::ChannelLayout l{c.name, c.controlled, {}};
-    for (const auto name : c.controller->internal_names()) l.internal_names.emplace_back(name);
-    layout.push_back(std::move(l));
-  }
-  return telemetry::Columns(std::move(layout));
-}
-
 std::vector<std::string> header_comments(const RigSetup& setup, const telemetry::Columns& columns) {
   telemetry::HeaderInfo info;
   info.config = setup.source;
@@ -94,7 +84,7 @@ RunResult run_rig(RigSetup& setup, const ProgressFn& progress, const WarnFn& war
 
   std::error_code ec;
   std::filesystem::create_directories(out, ec);
-  telemetry::Writer writer(make_columns(setup), setup.telemetry.ring_records,
+  telemetry::Writer writer(telemetry_columns(setup), setup.telemetry.ring_records,
                            setup.telemetry.decimation);
   if (const auto started =
           writer.start(result.telemetry_csv, header_comments(setup, writer.columns()));

@@ -75,16 +75,6 @@ std::string utc_stamp() {
   return buf;
 }
 
-telemetry::Columns columns_of(const RigSetup& setup) {
-  std::vector<telemetry::ChannelLayout> layout;
-  for (const auto& c : setup.channels) {
-    telemetry::ChannelLayout l{c.name, c.controlled, {}};
-    for (const auto name : c.controller->internal_names()) l.internal_names.emplace_back(name);
-    layout.push_back(std::move(l));
-  }
-  return telemetry::Columns(std::move(layout));
-}
-
 void log_event(const safety::Event& e, const std::vector<std::string>& names) {
   using safety::EventKind;
   const bool bad = e.kind == EventKind::limit_tripped || e.kind == EventKind::fault_latched ||
@@ -149,7 +139,7 @@ int serve_command(const ServeOptions& options) {
   std::vector<std::string> names;
   for (const auto& c : setup.channels) names.push_back(c.name);
 
-  telemetry::Writer writer(columns_of(setup), setup.telemetry.ring_records,
+  telemetry::Writer writer(telemetry_columns(setup), setup.telemetry.ring_records,
                            setup.telemetry.decimation);
   safety::EventLog events(4096);
   safety::EventLogWriter event_writer;
