@@ -9,6 +9,9 @@
 #include <fstream>
 #include <iterator>
 #include <string>
+#include <vector>
+
+#include "app/reload_apply.hpp"
 
 namespace rig::app {
 namespace {
@@ -171,6 +174,40 @@ TEST(ReloadPlan, GainChangeOfAControllerWithoutBumplessTakeoverNeedsSafeState) {
   EXPECT_EQ(plan.kind(), ChangeKind::needs_safe);
   EXPECT_TRUE(mentions(plan, "controller 'open_loop' has no bumpless gain change"))
       << plan.report();
+}
+
+TEST(ReloadApply, GainEditHandsTheNewControllerToTheLoopWhichSwapsItIn) {
+  Running running;
+  const std::string text = edited("kp: 0.0012 ", "kp: 0.0024 ");
+  RigSetup candidate = load_rig_text(text, kName);
+  const ReloadPlan plan =
+      plan_reload(running.setup, running.nodes, candidate, load_rig_nodes_text(text, kName));
+  const auto* fresh = candidate.channels[0].controller.get();
+  std::vector<control::ControllerHandoff> handoffs(1);
+  const ApplyResult applied = offer_retunes(plan, candidate, handoffs);
+  ASSERT_TRUE(applied.ok) << applied.message;
+  EXPECT_EQ(applied.offered, 1u);
+  EXPECT_EQ(candidate.channels[0].controller, nullptr);
+  // What the loop does at the top of its next cycle.
+  const auto* old = running.setup.channels[0].controller.get();
+  ASSERT_TRUE(handoffs[0].take(running.setup.channels[0].controller, 0.5, ChannelSample{},
+                               ChannelReference{}));
+  EXPECT_EQ(running.setup.channels[0].controller.get(), fresh);
+  EXPECT_EQ(handoffs[0].collect().get(), old);
+}
+
+TEST(ReloadApply, NeedsSafePlanOffersNothing) {
+  const Running running;
+  const std::string text = edited("period_s: 0.001 ", "period_s: 0.002 ");
+  RigSetup candidate = load_rig_text(text, kName);
+  const ReloadPlan plan =
+      plan_reload(running.setup, running.nodes, candidate, load_rig_nodes_text(text, kName));
+  std::vector<control::ControllerHandoff> handoffs(1);
+  const ApplyResult applied = offer_retunes(plan, candidate, handoffs);
+  EXPECT_FALSE(applied.ok);
+  EXPECT_EQ(applied.offered, 0u);
+  EXPECT_FALSE(handoffs[0].pending());
+  EXPECT_NE(applied.message.find("needs SAFE state"), std::string::npos) << applied.message;
 }
 
 }  // namespace
