@@ -3,6 +3,7 @@
 traffic candump recorded on vcan0 and rigd's own records.
 
 usage: check_can_trace.py CAN_LOG RUN_DIR
+       check_can_trace.py --speed-gate RUN_DIR   (exit 77 when the guest CPU was too slow)
 
 CAN_LOG is `candump -L` output: "(seconds.micro) vcan0 ID#HEXDATA" per frame. The PDO layout is
 the one rigd's master configures (hal/canopen/profile.hpp), node 1, all little-endian:
@@ -199,6 +200,27 @@ def check_tracking(rows, run_dir):
           f"over {len(errors)} RUNNING cycles")
 
 
+# The loop's cycle must leave room in its period for the drive process and candump on the one
+# emulated CPU: past this share of the period (the cycle's median compute time, which TCG on a
+# busy or nested host can stretch 5x) the 1 kHz cadence cannot hold, and the run says nothing
+# about rigd.
+MAX_COMPUTE_SHARE = 0.7
+
+
+def emulated_cpu_too_slow(run_dir):
+    """The reason to skip when the guest's CPU cannot carry a 1 kHz loop, else None."""
+    try:
+        with open(f"{run_dir}/metrics.json") as f:
+            compute_p50_us = json.load(f)["compute_us"]["p50"]
+    except (OSError, KeyError, ValueError):
+        return None
+    if compute_p50_us <= MAX_COMPUTE_SHARE * PERIOD_S * 1e6:
+        return None
+    return (f"the emulated CPU is too slow for a 1 kHz loop on this host: rigd's cycle took "
+            f"{compute_p50_us:.0f} us (median) of the {PERIOD_S * 1e6:.0f} us period under TCG "
+            f"(at most {MAX_COMPUTE_SHARE:.0%}); a quiet host runs it in ~160 us")
+
+
 def main(can_log, run_dir):
     frames, dropped = read_frames(can_log)
     check(bool(frames), f"{len(frames)} frames in {can_log}")
@@ -225,4 +247,10 @@ def main(can_log, run_dir):
 
 
 if __name__ == "__main__":
+    if sys.argv[1] == "--speed-gate":
+        why = emulated_cpu_too_slow(sys.argv[2])
+        if why:
+            print(f"SKIP: {why}")
+            sys.exit(77)
+        sys.exit(0)
     sys.exit(main(sys.argv[1], sys.argv[2]))

@@ -4,10 +4,10 @@
 set -eu
 rigd="$1" drive="$2" config="$3" checker="$4"
 results="$RIGD_VM_RESULTS"
-# The 1 kHz records go to the guest's tmpfs (scripts/vm/init.sh): candump flushes every frame, and
+# The 1 kHz records go to the guest's tmpfs on /dev/shm (scripts/vm/init.sh): candump flushes every frame, and
 # each write to the 9p results folder is an exit to qemu that stalls the vCPUs -- candump lost
 # 14132 of 15296 frames that way. They are copied to the results folder after the run.
-scratch=/tmp/socketcan_drive
+scratch=/dev/shm/socketcan_drive
 mkdir -p "$scratch"
 command -v python3 >/dev/null || { echo "SKIP: no python3 for $checker"; exit 77; }
 command -v candump >/dev/null || { echo "SKIP: no candump (Debian package can-utils)"; exit 77; }
@@ -63,5 +63,7 @@ echo "--- vcan0 and the CAN core's counters"
 cat /proc/net/can/stats 2>/dev/null || true
 echo "--- drive log (tail)"
 tail -n 20 "$results/drive.log" || true
+# Before judging: a guest CPU that cannot carry the loop (a busy or nested host) is a skip.
+python3 "$checker" --speed-gate "$out" || exit $?
 [ "$rc" -eq 0 ] || { echo "FAIL: rigd run exited with status $rc"; exit 1; }
 python3 "$checker" "$scratch/can.log" "$out"
