@@ -508,6 +508,9 @@ Refusal serve_refusal(const std::string& name, const std::string& serve_yaml) {
   std::string yaml = ss.str();
   const auto at = yaml.find("plant: rigs/");
   yaml.replace(at, 12, "plant: " RIG_SOURCE_DIR "/config/rigs/");
+  // A refused start may already have made its session folder: keep it out of the checkout.
+  const std::string out_key = "out_dir: runs/latest";
+  yaml.replace(yaml.find(out_key), out_key.size(), "out_dir: " + (dir / "runs").string());
   std::ofstream(dir / "rig.yaml") << yaml << "\nserve:\n" << serve_yaml;
   const std::string command = RIG_BINARY_DIR "/src/app/rigd serve --config " +
                               (dir / "rig.yaml").string() + " 2>" + (dir / "err").string();
