@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "control/controller_handoff.hpp"
 #include "rt/clock.hpp"
 #include "telemetry/flight_recorder.hpp"
 
@@ -109,6 +110,11 @@ void Cycle::compute_commands() noexcept {
     keep(supervisor_.check_measured(i, y, error_[i], stamp_));
 
     ChannelCommand& u = command_.ch[i];
+    if (io_.handoffs != nullptr) {
+      // u still holds last cycle's command as written (shaped, or nulled outside the loop).
+      const double last = c.actuator == Actuator::valve ? u.valve_V : u.drive_speed_radps;
+      (void)io_.handoffs[i].take(c.controller, last, y, reference_.ch[i]);
+    }
     u = {};
     u.far_end = reference_.ch[i].far_end;
     if (!closed || !safety::loop_closed(supervisor_.state())) continue;

@@ -33,6 +33,9 @@
 namespace rig::telemetry {
 class FlightRecorder;
 }
+namespace rig::control {
+class ControllerHandoff;
+}
 
 namespace rig::rt {
 
@@ -60,6 +63,9 @@ struct CycleIo {
   safety::Heartbeat* heartbeat = nullptr;
   telemetry::FlightRecorder* recorder = nullptr;
   RunSequence* sequence = nullptr;  // the one-shot run's operator; null = commands only
+  // One per channel (or null): a live retune's new controller, swapped in at the top of the
+  // channel's next control step with the last (saturated) command, so it starts bumplessly.
+  control::ControllerHandoff* handoffs = nullptr;
 };
 
 class Cycle {
