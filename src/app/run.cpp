@@ -104,7 +104,7 @@ RunResult run_rig(RigSetup& setup, const ProgressFn& progress, const WarnFn& war
   safety::OutputGate gate;
   safety::Heartbeat heartbeat;
   safety::EventLog events(4096);
-  safety::EventLogWriter event_writer;
+  safety::EventLogWriter event_writer(safety::EventLogWriter::kKeepAll);  // results count all
   if (const auto started = event_writer.start(events, result.events_jsonl, channel_names(setup));
       !started) {
     writer.stop();

@@ -142,7 +142,7 @@ int serve_command(const ServeOptions& options) {
   telemetry::Writer writer(telemetry_columns(setup), setup.telemetry.ring_records,
                            setup.telemetry.decimation);
   safety::EventLog events(4096);
-  safety::EventLogWriter event_writer;
+  safety::EventLogWriter event_writer(0);  // a daemon keeps no copy (events.jsonl has them all)
   EventFeed feed;
   ServeBridge bridge(events, setup.loop.period_s, setup.channels.size());
   StaticStatus info{

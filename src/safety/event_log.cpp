@@ -1,5 +1,6 @@
 #include "safety/event_log.hpp"
 
+#include <algorithm>
 #include <cerrno>
 #include <charconv>
 #include <chrono>
@@ -139,6 +140,11 @@ std::vector<Event> EventLogWriter::events() const {
   return events_;
 }
 
+std::uint64_t EventLogWriter::events_not_kept() const {
+  const std::lock_guard lock(events_mutex_);
+  return not_kept_;
+}
+
 void EventLogWriter::run() {
   for (;;) {
     // Read the flag before draining: whatever was pushed before stop() set it is in the ring
@@ -165,7 +171,11 @@ std::size_t EventLogWriter::drain() {
   if (std::fflush(file_) != 0) write_failed_.store(true);
   {
     const std::lock_guard lock(events_mutex_);
-    events_.insert(events_.end(), batch_.begin(), batch_.end());
+    const std::size_t room = keep_at_most_ - std::min(keep_at_most_, events_.size());
+    const std::size_t kept = std::min(room, batch_.size());
+    events_.insert(events_.end(), batch_.begin(),
+                   batch_.begin() + static_cast<std::ptrdiff_t>(kept));
+    not_kept_ += batch_.size() - kept;
   }
   if (on_event_) {
     for (const Event& b : batch_) on_event_(b);

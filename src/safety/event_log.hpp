@@ -1,9 +1,9 @@
 #pragma once
 // The supervisor's event log. RT side: EventLog, an SPSC ring of fixed-size Events the cycle
 // push()es into. Non-RT side: EventLogWriter, a thread that drains the ring into events.jsonl
-// (one JSON object per line, fflush()ed after every drain so a crash keeps them), keeps every
-// event in memory for the app, and hands each to an optional callback (the app dumps the flight
-// recorder and prints on a trip).
+// (one JSON object per line, fflush()ed after every drain so a crash keeps them), keeps the
+// first events in memory for the app (see "What is kept"), and hands each to an optional
+// callback (the app dumps the flight recorder and prints on a trip).
 //
 // Line fields: always t_s, cycle, kind, channel (index), channel_name; then by kind
 //   limit_tripped     quantity, value, limit, action
@@ -21,6 +21,15 @@
 // every event pushed before stop() is written. An event that finds the ring full is counted in
 // EventLog::dropped() (size the ring for the worst burst: every detector of every channel
 // tripping in one cycle).
+//
+// What is kept: events.jsonl always has every event; events() is the app's in-memory copy, and
+// it holds the first `keep_at_most` events drained (counting the rest in events_not_kept()). The
+// first, not the last: its users (the `rigd run` summary counting sub-interlock limit events, the
+// fault matrix looking for the first action after a fault's onset) read a run from its start, and a
+// trip's cause is at the front, not among a fault storm's later repeats. `rigd run` keeps all
+// (kKeepAll): its plan bounds the run, and its results must count every event. `rigd serve`
+// keeps none: it runs for months, nobody reads events() there (the callback feeds the control
+// socket), and a kept copy would grow without bound.
 
 #include <atomic>
 #include <cstddef>
@@ -72,7 +81,12 @@ class EventLogWriter {
   // Runs on the writer thread for every event, after its line is flushed.
   using Callback = std::function<void(const Event&)>;
 
+  // keep_at_most for a writer whose events() must be every event.
+  static constexpr std::size_t kKeepAll = static_cast<std::size_t>(-1);
+
   EventLogWriter() = default;
+  // Keeps at most `keep_at_most` events for events() (see "What is kept"); 0 keeps none.
+  explicit EventLogWriter(std::size_t keep_at_most) : keep_at_most_(keep_at_most) {}
   ~EventLogWriter();
   EventLogWriter(const EventLogWriter&) = delete;
   EventLogWriter& operator=(const EventLogWriter&) = delete;
@@ -84,8 +98,11 @@ class EventLogWriter {
   // Non-RT. Writes everything pushed before the call, closes the file, joins. Idempotent.
   void stop();
 
-  // Any thread: a copy of every event drained so far, in push order.
+  // Any thread: a copy of the kept events (the first keep_at_most drained), in push order.
   [[nodiscard]] std::vector<Event> events() const;
+  // Any thread: events drained (and written) but not kept for events().
+  [[nodiscard]] std::uint64_t events_not_kept() const;
+  [[nodiscard]] std::size_t keep_at_most() const noexcept { return keep_at_most_; }
   [[nodiscard]] bool write_failed() const noexcept {
     return write_failed_.load(std::memory_order_relaxed);
   }
@@ -102,8 +119,10 @@ class EventLogWriter {
   std::thread thread_;
   std::vector<Event> batch_;  // writer thread only
 
+  std::size_t keep_at_most_ = kKeepAll;
   mutable std::mutex events_mutex_;
-  std::vector<Event> events_;  // guarded by events_mutex_
+  std::vector<Event> events_;   // guarded by events_mutex_
+  std::uint64_t not_kept_ = 0;  // guarded by events_mutex_
 
   std::atomic<bool> stop_requested_{false};
   std::atomic<bool> write_failed_{false};

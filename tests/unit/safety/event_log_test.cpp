@@ -185,7 +185,47 @@ TEST_F(EventLogFile, StopWritesEveryEventPushedBeforeIt) {
   std::vector<std::uint64_t> written;
   for (const auto& n : parsed()) written.push_back(n["cycle"].as<std::uint64_t>());
   EXPECT_EQ(written, accepted);  // every accepted event, in push order, nothing else
-  EXPECT_EQ(writer.events().size(), accepted.size());
+  // Kept by default: every one, the same as the file.
+  std::vector<std::uint64_t> kept;
+  for (const auto& e : writer.events()) kept.push_back(e.cycle);
+  EXPECT_EQ(kept, accepted);
+  EXPECT_EQ(writer.events_not_kept(), 0u);
+}
+
+TEST_F(EventLogFile, KeepsOnlyTheFirstEventsUnderManyButWritesThemAll) {
+  constexpr std::uint64_t kPushes = 20000;
+  constexpr std::size_t kKeep = 100;
+  EventLog log(256);
+  EventLogWriter writer(kKeep);
+  ASSERT_TRUE(writer.start(log, path_, names_).ok);
+  std::vector<std::uint64_t> accepted;
+  std::thread rt([&] {
+    for (std::uint64_t c = 0; c < kPushes; ++c) {
+      if (log.push(make(EventKind::limit_tripped, c))) accepted.push_back(c);
+      if (c % 64 == 0) std::this_thread::yield();
+    }
+  });
+  rt.join();
+  writer.stop();
+  ASSERT_GT(accepted.size(), kKeep);  // the ring takes far more than 100 of 20000
+  const auto kept = writer.events();
+  ASSERT_EQ(kept.size(), kKeep);
+  for (std::size_t i = 0; i < kKeep; ++i) EXPECT_EQ(kept[i].cycle, accepted[i]) << i;
+  EXPECT_EQ(writer.events_not_kept(), accepted.size() - kKeep);
+  EXPECT_EQ(lines().size(), accepted.size());  // the file is not bounded by the keep
+}
+
+TEST_F(EventLogFile, KeepingNoneStillWritesAndCallsBackForEveryEvent) {
+  EventLog log(64);
+  EventLogWriter writer(0);
+  std::uint64_t seen = 0;
+  ASSERT_TRUE(writer.start(log, path_, names_, [&](const Event&) { ++seen; }).ok);
+  for (std::uint64_t c = 0; c < 50; ++c) ASSERT_TRUE(log.push(make(EventKind::signal_valid, c)));
+  writer.stop();
+  EXPECT_TRUE(writer.events().empty());
+  EXPECT_EQ(writer.events_not_kept(), 50u);
+  EXPECT_EQ(seen, 50u);
+  EXPECT_EQ(lines().size(), 50u);
 }
 
 TEST(EventLog, CountsEventsThatFindTheRingFull) {
