@@ -48,7 +48,13 @@ void Cycle::arm(double t_s) noexcept {
   for (std::size_t i = 0; i < channels_.size(); ++i) estimators_[i].reset(sample_.ch[i]);
 }
 
-void Cycle::apply(Command c) noexcept {
+void Cycle::apply(Command c, std::size_t test) noexcept {
+  const TestProfile* profile = nullptr;
+  if (c == Command::start && test != kChannelReferences) {
+    // Not a test this cycle can run: no decision, rather than a start of something else.
+    if (!plan_.tests || test >= plan_.tests->size()) return;
+    profile = &(*plan_.tests)[test];
+  }
   const StationState before = supervisor_.state();
   const bool revoked = io_.gate != nullptr && io_.gate->revoked();
   const auto decision = supervisor_.request(c, stamp_, revoked);
@@ -68,7 +74,10 @@ void Cycle::apply(Command c) noexcept {
       }
       break;
     case Command::start:
-      program_.start();
+      program_.start(profile);
+      test_ = test;
+      test_duration_s_ =
+          profile != nullptr ? profile->duration_s : std::numeric_limits<double>::infinity();
       start_t_s_ = sample_.t_s;
       stamp_.t_s = 0.0;
       break;
@@ -200,14 +209,22 @@ bool Cycle::step(double t_s, std::uint64_t cycle, std::int64_t wake_mono_ns,
 
   if (hook_ != nullptr) hook_->before_step(*this);
   if (pending_) {
-    apply(*pending_);
+    apply(*pending_, pending_test_);
     pending_.reset();
+    pending_test_ = kChannelReferences;
   }
   if (io_.sequence != nullptr) {
     if (const auto c =
             io_.sequence->next(t_s, program_.time_s(), supervisor_.state(), supervisor_.held())) {
       apply(*c);
     }
+  }
+  // A profile's duration ends its test the way an operator's stop would, counted in program
+  // time like the one-shot run's duration (a hold does not use it up). Program time is a
+  // multiple of the period: 1e-9 s of slack makes a duration of N periods end after N cycles.
+  if (supervisor_.state() == StationState::running &&
+      program_.time_s() >= test_duration_s_ - 1e-9) {
+    apply(Command::stop);
   }
   program_.evaluate(plan_.period_s, reference_);
   if (supervisor_.state() == StationState::stopping && program_.settled()) {

@@ -13,6 +13,8 @@
 
 #include <array>
 #include <cstdint>
+#include <limits>
+#include <memory>
 #include <optional>
 #include <vector>
 
@@ -22,6 +24,7 @@
 #include "rt/cycle_hook.hpp"
 #include "rt/program.hpp"
 #include "rt/run_sequence.hpp"
+#include "rt/test_profile.hpp"
 #include "safety/event.hpp"
 #include "safety/heartbeat.hpp"
 #include "safety/output_gate.hpp"
@@ -48,6 +51,9 @@ struct RunPlan {
   double low_s = 0.1;           // the run sequence's dwell at low pressure
   double high_s = 0.3;          // ... and at high pressure before the start
   double hold_timeout_s = 5.0;  // a one-shot run stops a test held this long
+  // The rig file's named tests (`tests:`), which a start may select by index; shared so that a
+  // cycle keeps the ones it may run alive whatever happens to the setup it came from.
+  std::shared_ptr<const std::vector<TestProfile>> tests;
 };
 
 // The one-shot run's operator sequence of a plan.
@@ -81,8 +87,14 @@ class Cycle {
   // began (compute time is measured from it even on virtual time). Returns true once the run
   // sequence is done (never without one).
   bool step(double t_s, std::uint64_t cycle, std::int64_t wake_mono_ns, double latency_us) noexcept;
-  // RT (the RT thread, between steps). An operator command applied at the next step.
-  void command(safety::Command c) noexcept { pending_ = c; }
+  // A start that selects no test profile: the channels' own references.
+  static constexpr std::size_t kChannelReferences = std::numeric_limits<std::size_t>::max();
+  // RT (the RT thread, between steps). An operator command applied at the next step. `test`
+  // (start only) indexes plan.tests; an index beyond them leaves the command unjudged (no start).
+  void command(safety::Command c, std::size_t test = kChannelReferences) noexcept {
+    pending_ = c;
+    pending_test_ = test;
+  }
   // Non-RT, before the loop starts. `hook` (may be null) must outlive the cycle's steps.
   void set_hook(CycleHook* hook) noexcept { hook_ = hook; }
   // RT. Latches a fault raised outside the cycle (the loop's overrun watchdogs, an abort).
@@ -104,9 +116,12 @@ class Cycle {
   [[nodiscard]] double last_compute_us() const noexcept { return record_.compute_us; }
   // Test time of the last step: loop time since the test's start (negative before it).
   [[nodiscard]] double test_time_s() const noexcept { return stamp_.t_s; }
+  // The plan.tests index of the test the last accepted start selected (kChannelReferences for
+  // the channels' own references, and before any start).
+  [[nodiscard]] std::size_t test() const noexcept { return test_; }
 
  private:
-  void apply(safety::Command c) noexcept;
+  void apply(safety::Command c, std::size_t test = kChannelReferences) noexcept;
   void apply_action(safety::Action a) noexcept;
   void compute_commands() noexcept;
   void write_outputs() noexcept;
@@ -129,6 +144,10 @@ class Cycle {
   telemetry::Record record_;
   safety::Stamp stamp_;
   std::optional<safety::Command> pending_;
+  std::size_t pending_test_ = kChannelReferences;
+  std::size_t test_ = kChannelReferences;
+  // Program time at which the running test stops itself (its profile's duration_s).
+  double test_duration_s_ = std::numeric_limits<double>::infinity();
   double start_t_s_ = 0.0;  // loop time of the test's start (planned until it happens)
   std::array<double, kMaxChannels> far_end_hold_{};  // last finite far-end command
   bool toggle_ = false;

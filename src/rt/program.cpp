@@ -7,8 +7,18 @@ namespace rig::rt {
 
 Program::Program(std::vector<Channel>& channels, double blend_s) noexcept
     : channels_(channels), blend_s_(blend_s) {
+  select(nullptr);
   for (std::size_t i = 0; i < channels_.size(); ++i) {
     if (channels_[i].far_end) far_from_[i] = far_to_[i] = channels_[i].far_end->at(0.0).value;
+  }
+}
+
+void Program::select(const TestProfile* profile) noexcept {
+  for (std::size_t i = 0; i < channels_.size(); ++i) {
+    const Trajectory* r = profile != nullptr ? profile->reference[i].get() : nullptr;
+    const Trajectory* f = profile != nullptr ? profile->far_end[i].get() : nullptr;
+    reference_[i] = r != nullptr ? r : channels_[i].reference.get();
+    far_end_[i] = f != nullptr ? f : channels_[i].far_end.get();
   }
 }
 
@@ -44,9 +54,11 @@ void Program::restart_constants(bool far_end_to_zero, const double* new_targets)
 }
 
 void Program::hold_at_measured(const Sample& y) noexcept {
+  // A new pressurisation holds where the configured far-end motion starts, whatever ran before.
+  select(nullptr);
   for (std::size_t i = 0; i < channels_.size(); ++i) {
     target_from_[i] = target_to_[i] = controlled_value(y.ch[i], channels_[i].controlled);
-    if (channels_[i].far_end) far_from_[i] = far_to_[i] = channels_[i].far_end->at(0.0).value;
+    if (far_end_[i] != nullptr) far_from_[i] = far_to_[i] = far_end_[i]->at(0.0).value;
   }
   tau_ = 0.0;
   tau_steps_ = 0;
@@ -55,7 +67,8 @@ void Program::hold_at_measured(const Sample& y) noexcept {
   s_steps_ = 0;
 }
 
-void Program::start() noexcept {
+void Program::start(const TestProfile* profile) noexcept {
+  select(profile);
   tau_ = 0.0;
   tau_steps_ = 0;
   begin(1.0, blend_s_);
@@ -94,12 +107,11 @@ void Program::stop() noexcept {
 void Program::evaluate(double dt_s, ReferenceSet& out) noexcept {
   const Weight w = blend_weight(w_a_, w_b_, s_, T_);
   for (std::size_t i = 0; i < channels_.size(); ++i) {
-    const Channel& c = channels_[i];
     ChannelReference& r = out.ch[i];
     const Derivatives target = constant(target_from_, target_to_, i);
     const Derivatives far = constant(far_from_, far_to_, i);
-    r.target = blend(c.reference->at(tau_), target, w);
-    r.far_end = c.far_end ? blend(c.far_end->at(tau_), far, w) : far;
+    r.target = blend(reference_[i]->at(tau_), target, w);
+    r.far_end = far_end_[i] != nullptr ? blend(far_end_[i]->at(tau_), far, w) : far;
   }
   last_ = out;
   tau_eval_ = tau_;

@@ -11,6 +11,12 @@
 //
 // Program time tau (what the trajectories are evaluated at, and what the telemetry's t_s shows)
 // starts at 0 with the start command and stands still while the reference is held on a constant.
+//
+// A start may name a test profile (rt/test_profile.hpp): its trajectories replace the channels'
+// own for that test (channel by channel; a channel the profile leaves out keeps its own). The
+// choice is a pointer swap at the start, where the trajectory's weight is 0 (the station accepts
+// start only from HYDRAULICS_HIGH, reached when the last stop ramp has settled), so r stays
+// continuous.
 
 #include <array>
 #include <cstdint>
@@ -19,6 +25,7 @@
 #include "rig/signals.hpp"
 #include "rt/blend.hpp"
 #include "rt/channel.hpp"
+#include "rt/test_profile.hpp"
 
 namespace rig::rt {
 
@@ -29,7 +36,8 @@ class Program {
 
   // RT. Transitions, applied when the station accepts the matching command.
   void hold_at_measured(const Sample& y) noexcept;  // hydraulics on from SAFE
-  void start() noexcept;
+  // `profile` (null = the channels' own trajectories) must outlive the test.
+  void start(const TestProfile* profile = nullptr) noexcept;
   void hold() noexcept;
   void resume() noexcept;
   void stop() noexcept;
@@ -55,10 +63,15 @@ class Program {
   // is.
   void restart_constants(bool far_end_to_zero, const double* new_targets) noexcept;
 
+  // The trajectories being followed: the channels' own, or the started profile's.
+  void select(const TestProfile* profile) noexcept;
+
   std::vector<Channel>& channels_;
   double blend_s_;
-  double tau_ = 0.0;       // program time of the next evaluate()
-  double tau_eval_ = 0.0;  // program time of the last one
+  std::array<const Trajectory*, kMaxChannels> reference_{};
+  std::array<const Trajectory*, kMaxChannels> far_end_{};  // null = no prescribed far end
+  double tau_ = 0.0;                                       // program time of the next evaluate()
+  double tau_eval_ = 0.0;                                  // program time of the last one
   std::uint64_t tau_steps_ = 0;
   double w_a_ = 0.0, w_b_ = 0.0, s_ = 0.0, T_ = 0.0;
   std::uint64_t s_steps_ = 0;
