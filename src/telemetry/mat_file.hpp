@@ -4,9 +4,13 @@
 //
 // Made after the run from telemetry.csv, not from the ring: the CSV holds every written record
 // exactly (shortest round-trip numbers), so the MAT file is the same data by construction and
-// the writer thread keeps one job. MAT v5 cannot append to a variable, so the conversion holds
-// the whole table in memory: rows * columns * 8 bytes (1 h at 1 kHz with 60 columns: 1.7 GB;
-// decimate long runs, see telemetry.decimation).
+// the writer thread keeps one job. MAT v5 cannot append to a variable (matio writes a v5
+// variable whole), so the conversion streams: one pass over the CSV writes the rows
+// column-major into a scratch file next to the MAT file (unlinked while open; it needs the
+// disk space of the table, rows * columns * 8 bytes), then each column is read back and written
+// as its variable in turn. Peak memory is one column, rows * 8 bytes (1 h at 1 kHz: 29 MB),
+// plus a 4 MiB row chunk, whatever the column count (measured peak RSS for 3.6 M rows x 60
+// columns: 1.70 GB holding the table, 42 MB streaming; the files equal byte for byte).
 //
 // Contents: one rows x 1 double column vector per CSV column, named by mat_names() (the column
 // name made a MATLAB identifier: every character outside [A-Za-z0-9_] becomes '_', "force.

@@ -3,10 +3,15 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <bit>
+#include <charconv>
 #include <cmath>
+#include <cstdint>
 #include <filesystem>
+#include <fstream>
 #include <limits>
 #include <string>
+#include <vector>
 
 #include "support/read_section.hpp"
 #include "telemetry/header.hpp"
@@ -161,6 +166,96 @@ TEST_F(MatFile, HoldsEveryCsvColumnAsADoubleVectorWithTheRecordsValues) {
   const std::string text(static_cast<const char*>(header.var->data),
                          header.var->dims[0] * header.var->dims[1]);
   EXPECT_EQ(text, join_lines(lines));
+}
+
+// Cell (r, c) of the wide table below: exact integers, shortest-form doubles that a lossy
+// format would change, and the non-finite cells; each cell's value is distinct, so a value
+// landing in the wrong row or column is seen.
+double wide_cell(std::size_t r, std::size_t c) {
+  if (r % 97 == 5 && c == 3) return std::numeric_limits<double>::quiet_NaN();
+  if (r % 89 == 7 && c == 4) return -std::numeric_limits<double>::infinity();
+  if (c % 2 == 0) return static_cast<double>(r * 100000 + c);
+  return std::sqrt(2.0) * static_cast<double>(r + 1) + 1e-3 * static_cast<double>(c);
+}
+
+std::string shortest(double v) {
+  if (std::isnan(v)) return "nan";
+  if (std::isinf(v)) return v < 0 ? "-inf" : "inf";
+  char buf[32];
+  return {buf, std::to_chars(buf, buf + sizeof(buf), v).ptr};
+}
+
+void write_text(const fs::path& p, const std::string& text) {
+  fs::create_directories(p.parent_path());
+  std::ofstream(p, std::ios::binary) << text;
+}
+
+TEST_F(MatFile, WideTableConvertsBitForBitInColumnOrderAcrossRowChunks) {
+  // 1100 columns x 1000 rows: the conversion gathers rows in 4 MiB chunks (476 rows of 1100
+  // columns), so this table spans two full chunks and a partial one.
+  constexpr std::size_t kCols = 1100;
+  constexpr std::size_t kRows = 1000;
+  std::vector<std::string> columns;
+  for (std::size_t c = 0; c < kCols; ++c) columns.push_back("ch.q" + std::to_string(c) + "_N");
+  std::string csv = "# rig: wide\n#\n# note: x\n";
+  for (std::size_t c = 0; c < kCols; ++c) csv += (c == 0 ? "" : ",") + columns[c];
+  csv += '\n';
+  for (std::size_t r = 0; r < kRows; ++r) {
+    for (std::size_t c = 0; c < kCols; ++c) csv += (c == 0 ? "" : ",") + shortest(wide_cell(r, c));
+    csv += '\n';
+  }
+  write_text(dir_ / "wide.csv", csv);
+  ASSERT_TRUE(write_mat_from_csv(dir_ / "wide.csv", dir_ / "wide.mat"));
+  EXPECT_FALSE(fs::exists(dir_ / "wide.mat.columns.tmp"));  // the scratch file is gone
+
+  MatReader m(dir_ / "wide.mat");
+  ASSERT_NE(m.mat, nullptr);
+  const auto names = mat_names(columns);
+  std::size_t mismatches = 0;
+  for (std::size_t c = 0; c < kCols; ++c) {
+    Var v(Mat_VarReadNext(m.mat));  // in CSV column order
+    ASSERT_NE(v.var, nullptr) << c;
+    ASSERT_EQ(std::string(v.var->name), names[c]);
+    ASSERT_EQ(v.var->class_type, MAT_C_DOUBLE);
+    ASSERT_EQ(v.rows(), kRows);
+    ASSERT_EQ(v.var->dims[1], 1u);
+    for (std::size_t r = 0; r < kRows; ++r) {
+      const double want = wide_cell(r, c);
+      const bool same = std::isnan(want) ? std::isnan(v.at(r))
+                                         : std::bit_cast<std::uint64_t>(v.at(r)) ==
+                                               std::bit_cast<std::uint64_t>(want);
+      if (!same && ++mismatches < 10) ADD_FAILURE() << "row " << r << " column " << c;
+    }
+  }
+  EXPECT_EQ(mismatches, 0u);
+  Var header(Mat_VarReadNext(m.mat));
+  ASSERT_NE(header.var, nullptr);
+  EXPECT_EQ(std::string(header.var->name), "header");
+  EXPECT_EQ(std::string(static_cast<const char*>(header.var->data), header.var->dims[1]),
+            "rig: wide\n\nnote: x\n");
+  Var none(Mat_VarReadNext(m.mat));
+  EXPECT_EQ(none.var, nullptr);  // nothing after the header
+}
+
+TEST_F(MatFile, CsvWithoutRowsGivesEmptyColumns) {
+  write_text(dir_ / "empty.csv", "# rig: x\ncycle,t_s\n");
+  ASSERT_TRUE(write_mat_from_csv(dir_ / "empty.csv", dir_ / "empty.mat"));
+  MatReader m(dir_ / "empty.mat");
+  ASSERT_NE(m.mat, nullptr);
+  for (const char* name : {"cycle", "t_s"}) {
+    Var v(Mat_VarRead(m.mat, name));
+    ASSERT_NE(v.var, nullptr) << name;
+    EXPECT_EQ(v.rows(), 0u);
+  }
+}
+
+TEST_F(MatFile, ShortRowIsAnErrorNamingItAndWritesNoMatFile) {
+  write_text(dir_ / "short.csv", "a,b,c\n1,2,3\n4,5\n");
+  const auto r = write_mat_from_csv(dir_ / "short.csv", dir_ / "short.mat");
+  EXPECT_FALSE(r);
+  EXPECT_NE(r.reason.find("data row 2 is short"), std::string::npos) << r.reason;
+  EXPECT_FALSE(fs::exists(dir_ / "short.mat"));
+  EXPECT_FALSE(fs::exists(dir_ / "short.mat.columns.tmp"));
 }
 
 TEST_F(MatFile, MissingCsvIsAnErrorNamingTheFile) {
