@@ -65,6 +65,22 @@ channels:
       force_N: {max_rate: 2.0e6}   # N/s; the 3 kN 1 Hz sine needs 19 kN/s
     stop: {target: 0}
 
+# Named test profiles for `rigd serve`: `rigctl start NAME` runs one, `rigctl start` (or `start
+# default`) the channels' own references above. A profile's references replace those of the
+# channels it names, for that test only (a channel it leaves out keeps its own); each takes what
+# a channel's `reference:` takes. duration_s (program time) ends the test with the normal stop
+# ramp; without it the test runs until `rigctl stop`. `rigd run` always runs the channels' own.
+tests:
+  - name: sine_1500N_0.5Hz
+    duration_s: 20
+    channels:
+      - name: force
+        reference: {type: sine, amplitude: 1500, frequency_Hz: 0.5, soft_start: true}
+  - name: step_1kN
+    channels:
+      - name: force
+        reference: {type: tanh_step, amplitude: 1000, tau_s: 0.2, start_s: 1}
+
 hal:
   backend: sim
   sim:

@@ -13,6 +13,7 @@
 
 #include "app/control_protocol.hpp"
 #include "app/telemetry_signals.hpp"
+#include "app/test_profiles.hpp"
 #include "safety/event.hpp"
 
 namespace rig::app {
@@ -325,26 +326,36 @@ void ControlServer::command(Client& c, const std::string& id, const std::string&
     send(c, r.ok ? protocol::ok_reply(id, r.fields) : protocol::error_reply(id, r.code, r.message));
     return;
   }
+  std::size_t test_index = rt::Cycle::kChannelReferences;
   if (cmd == "start") {
     std::string test;
     if (const auto err = protocol::text_arg(body, "test", test, false)) {
       send(c, protocol::error_reply(id, ErrorCode::bad_argument, *err));
       return;
     }
-    if (!test.empty() && test != "default") {
-      send(c, protocol::error_reply(id, ErrorCode::not_implemented,
-                                    "named test profiles are not implemented yet; omit \"test\" "
-                                    "to run the channels' configured references"));
-      return;
+    if (!test.empty() && test != kDefaultTestName) {
+      const auto* tests = info_.tests.get();
+      for (std::size_t i = 0; tests != nullptr && i < tests->size(); ++i) {
+        if ((*tests)[i].name == test) test_index = i;
+      }
+      if (test_index == rt::Cycle::kChannelReferences) {
+        send(c, protocol::error_reply(id, ErrorCode::bad_argument,
+                                      "unknown test '" + test + "' (tests: " + test_names() +
+                                          "; \"default\" or none: the channels' own references)"));
+        return;
+      }
     }
   }
   const std::uint64_t token = next_token_++;
-  if (!bridge_.submit({token, *command})) {
+  if (!bridge_.submit({token, *command, test_index})) {
     send(c, protocol::error_reply(id, ErrorCode::busy, "command queue full; retry"));
     return;
   }
-  spdlog::info("control socket: uid {} (pid {}) asks {}", c.peer.uid, c.peer.pid,
-               safety::name(*command));
+  spdlog::info("control socket: uid {} (pid {}) asks {}{}", c.peer.uid, c.peer.pid,
+               safety::name(*command),
+               test_index != rt::Cycle::kChannelReferences
+                   ? " " + (*info_.tests)[test_index].name
+                   : std::string());
   pending_[token] = {c.id, id};
 }
 
@@ -471,6 +482,14 @@ std::vector<std::string> ControlServer::channel_names() const {
   return names;
 }
 
+std::string ControlServer::test_names() const {
+  std::string out;
+  if (info_.tests) {
+    for (const auto& t : *info_.tests) out += (out.empty() ? "" : ", ") + t.name;
+  }
+  return out.empty() ? "none" : out;
+}
+
 std::string ControlServer::status_fields() const {
   const StatusSnapshot s = bridge_.status();
   telemetry::JsonWriter w;
@@ -495,6 +514,25 @@ std::string ControlServer::status_fields() const {
     w.field("quantity", safety::name(s.trip.quantity)).field("action", safety::name(s.trip.action));
   }
   w.end_object();
+  const std::size_t n_tests = info_.tests ? info_.tests->size() : 0;
+  w.key("test");
+  if (s.test < n_tests) {
+    w.value(std::string_view((*info_.tests)[s.test].name));
+  } else {
+    w.value(kDefaultTestName);
+  }
+  w.key("tests").begin_array();
+  for (std::size_t i = 0; i < n_tests; ++i) {
+    const rt::TestProfile& t = (*info_.tests)[i];
+    w.begin_object().field("name", std::string_view(t.name)).key("duration_s");
+    if (std::isfinite(t.duration_s)) {
+      w.value(t.duration_s);
+    } else {
+      w.null();
+    }
+    w.end_object();
+  }
+  w.end_array();
   w.key("channels").begin_array();
   for (std::size_t i = 0; i < info_.channels.size(); ++i) {
     const auto& ch = info_.channels[i];

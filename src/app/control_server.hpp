@@ -24,6 +24,7 @@
 #include "app/serve_config.hpp"
 #include "rig/status.hpp"
 #include "rt/channel.hpp"
+#include "rt/test_profile.hpp"
 
 namespace rig::app {
 
@@ -40,6 +41,9 @@ struct StaticStatus {
     std::vector<safety::LimitSpec> limits;
   };
   std::vector<Channel> channels;
+  // The rig file's named tests (RunPlan::tests, the cycle's own list): `start {"test": NAME}`
+  // resolves NAME to its index here. Null or empty: start takes no name but "default".
+  std::shared_ptr<const std::vector<rt::TestProfile>> tests = nullptr;
 };
 
 // Counters the status command reads from the non-RT side (the writer, the event log).
@@ -97,6 +101,8 @@ class ControlServer {
 
   std::string status_fields() const;
   std::vector<std::string> channel_names() const;
+  // "a, b" (or "none"): the known test names, for errors.
+  std::string test_names() const;
   void command(Client& c, const std::string& id, const std::string& cmd, const YAML::Node& body);
   void subscribe(Client& c, const std::string& id, const YAML::Node& body);
   void events(Client& c, const std::string& id, const YAML::Node& body);

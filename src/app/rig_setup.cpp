@@ -6,6 +6,7 @@
 
 #include "app/backends.hpp"
 #include "app/embedded_config.hpp"
+#include "app/test_profiles.hpp"
 #include "rig/control/factory.hpp"
 #include "rig/reference.hpp"
 #include "telemetry/config_hash.hpp"
@@ -128,6 +129,8 @@ void read_root(config::Reader& root, RigSetup& setup) {
       }
     }
   }
+  setup.plan.tests = std::make_shared<const std::vector<rt::TestProfile>>(
+      read_test_profiles(root, setup.channels));
   {
     auto hal = root.child("hal");
     setup.backend = make_backend(hal, setup.channels.size(), setup.loop.period_s);

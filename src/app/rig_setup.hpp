@@ -1,6 +1,7 @@
 #pragma once
 // The whole rig file, read and validated in one pass: loop, HAL backend, channels (controller,
-// reference, far-end motion, limits), run plan, telemetry and metrics. Every error of the file
+// reference, far-end motion, limits), run plan (with the named test profiles of `tests:`,
+// app/test_profiles.hpp, built here), telemetry and metrics. Every error of the file
 // is collected (file:line:column and key) before anything starts; a setup with errors is never
 // run.
 

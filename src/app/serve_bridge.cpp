@@ -51,7 +51,7 @@ void ServeBridge::before_step(rt::Cycle& cycle) noexcept {
   }
   if (!in_flight_ && requests_.try_pop(current_)) {
     in_flight_ = true;
-    cycle.command(current_.command);
+    cycle.command(current_.command, current_.test);
   }
 }
 
@@ -96,6 +96,7 @@ void ServeBridge::publish(const rt::Cycle& cycle, const telemetry::Record& recor
     s.compute_max_us = st.compute_us.max();
   }
   s.channels = static_cast<std::uint32_t>(channels_);
+  s.test = cycle.test();
   for (std::size_t i = 0; i < channels_; ++i) {
     const telemetry::ChannelRecord& c = record.ch[i];
     s.ch[i] = {c.reference, c.reference - c.error, c.error, c.u.valve_V, c.u.drive_speed_radps};

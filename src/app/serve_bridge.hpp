@@ -35,6 +35,7 @@ namespace rig::app {
 struct OperatorRequest {
   std::uint64_t token = 0;
   safety::Command command = safety::Command::stop;
+  std::size_t test = rt::Cycle::kChannelReferences;  // start: the plan.tests index to run
 };
 
 struct CommandOutcome {
@@ -69,6 +70,7 @@ struct StatusSnapshot {
   double compute_p99_us = 0.0;
   double compute_max_us = 0.0;
   std::uint32_t channels = 0;
+  std::size_t test = rt::Cycle::kChannelReferences;  // Cycle::test(): the last start's test
   std::array<ChannelStatus, kMaxChannels> ch{};
 };
 

@@ -151,6 +151,7 @@ int serve_command(const ServeOptions& options) {
     info.channels.push_back(
         {c.name, std::string(c.controller->type()), c.controlled, c.safety.limits});
   }
+  info.tests = setup.plan.tests;
   ControlServer server(bridge, feed, info,
                        {[&] { return writer.written(); }, [&] { return writer.dropped(); },
                         [&] { return events.dropped(); }});

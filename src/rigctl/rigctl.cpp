@@ -26,9 +26,11 @@ std::string usage() {
   return R"(rigctl — operate a running `rigd serve` over its control socket
 
 usage: rigctl [--socket PATH] [--json] COMMAND
-  status                      station state, loop statistics, faults, channels (a table)
+  status                      station state, the test, loop statistics, faults, the named
+                              tests, channels (a table)
   hydraulics off|low|high     pressurise or depressurise
-  start [TEST]                start the test (the channels' configured references)
+  start [TEST]                start a test: one of the rig file's `tests:` by name, or
+                              without TEST (or "default") the channels' own references
   stop | hold | resume        stop the test (ramp down), freeze or release the reference
   reset                       leave FAULT for SAFE once every trip condition has cleared
   reload | set KEY=VALUE      (not implemented by this rigd yet)
@@ -91,6 +93,14 @@ void print_status(const YAML::Node& r) {
   std::cout << pad("state", 11) << text(r["state"]) << (text(r["held"]) == "true" ? " (held)" : "")
             << "\n";
   std::cout << pad("test time", 11) << num(r["t_s"]) << " s\n";
+  std::cout << pad("test", 11) << text(r["test"]) << "\n";
+  std::string tests;
+  for (const auto& t : r["tests"]) {
+    const YAML::Node d = t["duration_s"];
+    tests += (tests.empty() ? "" : ", ") + text(t["name"]) +
+             (d && !d.IsNull() ? " (" + num(d) + " s)" : std::string());
+  }
+  std::cout << pad("tests", 11) << (tests.empty() ? "none" : tests) << "\n";
   std::cout << pad("config", 11) << text(r["config"]) << "\n";
   std::cout << pad("backend", 11) << text(r["backend"]) << ", period " << num(r["period_s"])
             << " s\n";
