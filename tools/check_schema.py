@@ -113,8 +113,18 @@ def check_negative(src, v):
     if not errors(v["rig"], unknown_type):
         print("FAIL: an unknown controller type was accepted")
         status = 1
+    # The reference's branches are written once under "definitions" and reached by "$ref": a
+    # validator that ignored the reference would accept this.
+    misspelt_ref = copy.deepcopy(base)
+    ref = misspelt_ref["channels"][0]["reference"]
+    key = next(k for k in ref if k != "type")
+    ref[key + "x"] = ref.pop(key)
+    if not errors(v["rig"], misspelt_ref):
+        print(f"FAIL: channels[0].reference.{key}x (misspelt {key}, behind a $ref) was accepted")
+        status = 1
     if status == 0:
-        print("ok: misspelt key, out-of-range number and unknown controller type are all refused")
+        print("ok: misspelt keys (inline and behind a $ref), out-of-range number and unknown "
+              "controller type are all refused")
     return status
 
 

@@ -6,11 +6,14 @@
 //                                 rigd-plant.schema.json
 //   rigd-schema --check config    exit 1 when a committed schema differs from the generated one
 //   --source DIR                  the source tree whose shipped YAML joins the corpus
+// A sub-schema repeated verbatim is written once under "definitions" and referenced by "$ref"
+// (rig::config::factor_definitions).
 #include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <sstream>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "rig/config_schema.hpp"
@@ -61,13 +64,16 @@ std::vector<Output> generate(const std::string& source_dir) {
     }
   }
   Json plant = recorder->merge(recorder->includes("plant"));
+  // Factored per document, after the variant's controller was copied in: a $ref points into
+  // its own document's definitions.
+  const auto document = [](std::string_view title, Json schema) {
+    return rig::config::factor_definitions(rig::config::schema_document(title, std::move(schema)));
+  };
   return {
-      {"rigd.schema.json", rig::config::schema_document("rigd rig file", std::move(rig))},
-      {"rigd-scenario.schema.json",
-       rig::config::schema_document("rigd comparison scenario", std::move(scenario))},
+      {"rigd.schema.json", document("rigd rig file", std::move(rig))},
+      {"rigd-scenario.schema.json", document("rigd comparison scenario", std::move(scenario))},
       {"rigd-plant.schema.json",
-       rig::config::schema_document("rigd simulated plant (hal.sim.channels[i].plant)",
-                                    std::move(plant))},
+       document("rigd simulated plant (hal.sim.channels[i].plant)", std::move(plant))},
   };
 }
 

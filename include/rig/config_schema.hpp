@@ -171,4 +171,25 @@ std::shared_ptr<SchemaRecorder> active_recorder();
 // A whole schema document: `$schema` (draft-07) and `title` around an object schema.
 Json schema_document(std::string_view title, Json object_schema);
 
+// Sub-schemas the merge repeats verbatim (a reference's branches under every reference key, a
+// daq channel under every input) are written once in the document's definitions and referenced.
+//
+// Identity is structural: every sub-schema in a schema position (draft-07: properties and
+// definitions members, items, allOf/anyOf/oneOf elements, if/then/else, not,
+// additionalProperties, ...) gets the id of its canonical text (keys sorted, sub-schemas by id),
+// so `default`, `enum` and `const` values are compared but never factored. Outermost first
+// (larger before smaller): an object sub-schema of at least `min_chars` compact characters that
+// still occurs twice, counting the body of each definition once, becomes a definition, replaced
+// by {"$ref": "#/<keyword>/<name>"} with no siblings (draft-07 ignores $ref's siblings).
+//
+// `<keyword>` follows the declared `$schema`: `definitions` up to draft-07, `$defs` from
+// 2019-09. `<name>` comes from the first occurrence (document order): the property names on its
+// path, a branch as `key.value` of its discriminator (`controller.pid`), the shortest unique
+// tail of those, `-2`, `-3`... after a full path already taken; characters other than
+// [A-Za-z0-9_.-] become `_`. Definitions are sorted by name, so the text is a function of the
+// input only (the committed schema is compared byte for byte). Throws std::invalid_argument for
+// a document that already has the definitions keyword.
+inline constexpr std::size_t kMinFactoredChars = 160;
+Json factor_definitions(const Json& document, std::size_t min_chars = kMinFactoredChars);
+
 }  // namespace rig::config
