@@ -353,9 +353,8 @@ void ControlServer::command(Client& c, const std::string& id, const std::string&
   }
   spdlog::info("control socket: uid {} (pid {}) asks {}{}", c.peer.uid, c.peer.pid,
                safety::name(*command),
-               test_index != rt::Cycle::kChannelReferences
-                   ? " " + (*info_.tests)[test_index].name
-                   : std::string());
+               test_index != rt::Cycle::kChannelReferences ? " " + (*info_.tests)[test_index].name
+                                                           : std::string());
   pending_[token] = {c.id, id};
 }
 
@@ -476,6 +475,18 @@ void ControlServer::deliver_events() {
   }
 }
 
+void ControlServer::set_info(StaticStatus info) {
+  std::vector<std::string> before = channel_names();
+  info_ = std::move(info);
+  if (before == channel_names()) return;
+  for (auto& c : clients_) {
+    if (!c->subscription || c->dead) continue;
+    c->subscription.reset();
+    send(*c, "{\"v\":" + std::to_string(protocol::kVersion) +
+                 ",\"end\":\"the channel list changed (reload); subscribe again\"}\n");
+  }
+}
+
 std::vector<std::string> ControlServer::channel_names() const {
   std::vector<std::string> names;
   for (const auto& ch : info_.channels) names.push_back(ch.name);
@@ -498,6 +509,11 @@ std::string ControlServer::status_fields() const {
   w.field("config", std::string_view(info_.config))
       .field("backend", std::string_view(info_.backend))
       .field("period_s", info_.period_s);
+  w.key("applied").begin_object();
+  w.field("sha256", std::string_view(info_.config_sha256)).field("generation", info_.generation);
+  w.key("sets").begin_array();
+  for (const auto& set : info_.sets) w.value(std::string_view(set));
+  w.end_array().end_object();
   w.key("loop").begin_object();
   w.field("cycles", s.cycles).field("overruns", s.overruns).field("skipped_ticks", s.skipped_ticks);
   w.key("latency_us").begin_object();

@@ -31,6 +31,9 @@ namespace rig::app {
 // What status reports besides the RT snapshot: fixed for the life of the loop.
 struct StaticStatus {
   std::string config;
+  std::string config_sha256;      // of the file's bytes and the sets (telemetry/config_hash.hpp)
+  std::vector<std::string> sets;  // `set` overrides on top of the file, "key.path=value"
+  std::uint64_t generation = 1;   // configurations applied since start (1 = the first)
   std::string backend;
   double period_s = 1e-3;
   std::string telemetry_dir;
@@ -72,6 +75,10 @@ class ControlServer {
   void close();
 
   [[nodiscard]] std::size_t clients() const noexcept { return clients_.size(); }
+
+  // After a reload: what status reports from now on. A subscription whose channels are gone
+  // (the channel list changed) is ended with a notice line, {"v":1,"end":"..."}.
+  void set_info(StaticStatus info);
 
   // The seam for reload and set (live retune): a handler runs on the socket thread, for
   // operators only, and answers with the reply's extra members (protocol::members()) or an

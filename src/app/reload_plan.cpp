@@ -13,9 +13,9 @@ namespace {
 constexpr std::string_view kNeedsSafe = ": needs SAFE state";
 
 // Every top-level key rig_setup.cpp reads; `rig` (free text) is read but never compared.
-constexpr std::array<std::string_view, 10> kSections{
+constexpr std::array<std::string_view, 11> kSections{
     "rig",   "loop",     "run", "telemetry", "metrics", "watchdog", "flight_recorder",
-    "serve", "channels", "hal"};
+    "serve", "channels", "hal", "tests"};
 
 bool as_number(const std::string& s, double& out) {
   if (s.empty()) return false;
@@ -95,6 +95,13 @@ ChannelChange plan_channel(std::size_t i, const rt::Channel& run_ch, const YAML:
 }
 
 }  // namespace
+
+bool is_rig_section(std::string_view key) noexcept {
+  for (const auto s : kSections) {
+    if (s == key) return true;
+  }
+  return false;
+}
 
 bool same_yaml(const YAML::Node& a, const YAML::Node& b) {
   if (!a.IsDefined() || !b.IsDefined()) return a.IsDefined() == b.IsDefined();

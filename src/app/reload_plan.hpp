@@ -13,7 +13,8 @@
 //    threshold with hydraulics on is a safety decision for SAFE state, not a live edit;
 //  - a channel's reference or far_end: a new trajectory starts from its own t = 0 and would
 //    put a step into the reference, hence the command (no bumpless trajectory switch exists);
-//  - run, telemetry, metrics, watchdog, flight_recorder, serve: read once at start.
+//  - run, telemetry, metrics, watchdog, flight_recorder, serve, tests (the named test
+//    profiles, whose trajectories are built with the rig): read once at start.
 // The `rig:` description is free text and ignored.
 //
 // Sections are compared as YAML trees after overrides (scalars as numbers when both parse as
@@ -22,6 +23,7 @@
 
 #include <map>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "app/rig_setup.hpp"
@@ -59,6 +61,9 @@ RigNodes load_rig_nodes_text(const std::string& text, const std::string& name,
 // `candidate` is load_rig() of the edited file, `*_nodes` the matching load_rig_nodes().
 ReloadPlan plan_reload(const RigSetup& running, const RigNodes& running_nodes,
                        const RigSetup& candidate, const RigNodes& candidate_nodes);
+
+// True for the top-level keys of a rig file (loop, hal, channels, ...).
+bool is_rig_section(std::string_view key) noexcept;
 
 // Structural YAML equality as the planner uses it (exposed for tests).
 bool same_yaml(const YAML::Node& a, const YAML::Node& b);

@@ -6,12 +6,12 @@
 
 #include "app/exit_codes.hpp"
 #include "app/metrics_report.hpp"
+#include "app/telemetry_header.hpp"
 #include "rt/clock.hpp"
 #include "safety/event_log.hpp"
 #include "safety/heartbeat_monitor.hpp"
 #include "telemetry/columns.hpp"
 #include "telemetry/flight_recorder.hpp"
-#include "telemetry/header.hpp"
 #include "telemetry/mat_file.hpp"
 #include "telemetry/writer.hpp"
 
@@ -28,25 +28,6 @@ struct ActiveRun {
 };
 std::atomic<ActiveRun*> g_active{nullptr};
 static_assert(std::atomic<ActiveRun*>::is_always_lock_free);
-
-std::vector<std::string> header_comments(const RigSetup& setup, const telemetry::Columns& columns) {
-  telemetry::HeaderInfo info;
-  info.config = setup.source;
-  info.config_sha256 = setup.config_hash;
-  info.rig = setup.description;
-  info.backend = std::string(setup.backend->name());
-  info.start = std::chrono::system_clock::now();
-  info.period_s = setup.loop.period_s;
-  info.decimation = setup.telemetry.decimation;
-  info.formats = {"csv"};
-  if (setup.telemetry.mat) info.formats.emplace_back("mat");
-  for (const auto& c : setup.channels) {
-    info.channels.push_back(
-        {c.name, c.controlled == ControlledVariable::force ? "force" : "position",
-         c.actuator == Actuator::valve ? "valve" : "drive", std::string(c.controller->type())});
-  }
-  return telemetry::header_lines(info, columns);
-}
 
 std::vector<std::string> channel_names(const RigSetup& setup) {
   std::vector<std::string> names;
@@ -87,7 +68,7 @@ RunResult run_rig(RigSetup& setup, const ProgressFn& progress, const WarnFn& war
   telemetry::Writer writer(telemetry_columns(setup), setup.telemetry.ring_records,
                            setup.telemetry.decimation);
   if (const auto started =
-          writer.start(result.telemetry_csv, header_comments(setup, writer.columns()));
+          writer.start(result.telemetry_csv, telemetry_header(setup, writer.columns()));
       !started) {
     setup.backend->close();
     result.exit_code = kExitIo;

@@ -24,6 +24,19 @@ ServeBridge::ServeBridge(safety::EventSink& forward, double period_s, std::size_
       tap_every_(every(period_s, kTapRate_Hz)),
       idle_every_(every(period_s, 1.0)) {}
 
+void ServeBridge::attach(const rt::Loop& loop, double period_s, std::size_t channels) noexcept {
+  loop_ = &loop;
+  channels_ = channels;
+  status_every_ = every(period_s, kStatusRate_Hz);
+  tap_every_ = every(period_s, kTapRate_Hz);
+  idle_every_ = every(period_s, 1.0);
+  in_flight_ = false;
+  off_sent_ = false;
+  finished_ = false;
+  steps_ = 0;
+  restart_.store(Restart::none, std::memory_order_release);
+}
+
 bool ServeBridge::push(const safety::Event& e) noexcept {
   const bool decision =
       e.kind == safety::EventKind::command_accepted || e.kind == safety::EventKind::command_refused;
@@ -49,6 +62,12 @@ void ServeBridge::before_step(rt::Cycle& cycle) noexcept {
     }
     return;
   }
+  if (restart_.load(std::memory_order_acquire) == Restart::requested) {
+    const bool safe = cycle.state() == safety::StationState::safe;
+    finished_ = safe;
+    restart_.store(safe ? Restart::accepted : Restart::refused, std::memory_order_release);
+    if (safe) return;
+  }
   if (!in_flight_ && requests_.try_pop(current_)) {
     in_flight_ = true;
     cycle.command(current_.command, current_.test);
@@ -63,9 +82,10 @@ void ServeBridge::after_step(const rt::Cycle& cycle, const telemetry::Record& re
     (void)outcomes_.try_push({current_.token, current_.command, false, cycle.state(), cycle.state(),
                               "the cycle did not judge the command"});
   }
-  if (writer_ != nullptr &&
+  telemetry::Writer* writer = writer_.load(std::memory_order_acquire);
+  if (writer != nullptr &&
       (cycle.state() != safety::StationState::safe || record.cycle % idle_every_ == 0)) {
-    (void)writer_->push(record);
+    (void)writer->push(record);
   }
   if (tap_on_.load(std::memory_order_relaxed) && record.cycle % tap_every_ == 0) {
     if (!tap_.try_push(record)) tap_dropped_.fetch_add(1, std::memory_order_relaxed);
@@ -74,6 +94,7 @@ void ServeBridge::after_step(const rt::Cycle& cycle, const telemetry::Record& re
       status_.version() == 0 || static_cast<std::uint8_t>(cycle.state()) != last_state_;
   if (changed || steps_ % status_every_ == 0) publish(cycle, record);
   last_state_ = static_cast<std::uint8_t>(cycle.state());
+  steps_seen_.fetch_add(1, std::memory_order_release);
 }
 
 void ServeBridge::publish(const rt::Cycle& cycle, const telemetry::Record& record) noexcept {

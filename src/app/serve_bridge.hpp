@@ -81,10 +81,28 @@ class ServeBridge final : public rt::CycleHook, public safety::EventSink {
   // Non-RT. `forward` receives every event (the event log); `period_s` is the loop's.
   ServeBridge(safety::EventSink& forward, double period_s, std::size_t channels);
 
-  // Non-RT, before the loop starts: the loop whose stats the snapshots carry.
-  void set_loop(const rt::Loop& loop) noexcept { loop_ = &loop; }
-  // Non-RT, before the loop starts: where the records go (give the Cycle no writer of its own).
-  void set_telemetry(telemetry::Writer* writer) noexcept { writer_ = writer; }
+  // Non-RT, before a loop starts (the first, or one that replaces a finished one after a
+  // reload in SAFE state): the loop whose stats the snapshots carry, its period and channel
+  // count. Clears the RT side's state of the previous loop; queued requests stay queued.
+  void attach(const rt::Loop& loop, double period_s, std::size_t channels) noexcept;
+  // Non-RT, any time: where the records go (give the Cycle no writer of its own). A live retune
+  // switches to a new file; the RT thread picks the new writer up at its next record.
+  void set_telemetry(telemetry::Writer* writer) noexcept {
+    writer_.store(writer, std::memory_order_release);
+  }
+  // Non-RT: cycles completed by the attached loop (a writer switched before the count moved on
+  // twice is no longer used by the RT thread).
+  [[nodiscard]] std::uint64_t steps() const noexcept {
+    return steps_seen_.load(std::memory_order_acquire);
+  }
+
+  // Non-RT: ends the loop at its next cycle if the station is SAFE, for a reload that needs SAFE
+  // state; refused otherwise (the station may have left SAFE since the caller looked).
+  enum class Restart : unsigned char { none, requested, accepted, refused };
+  void request_restart() noexcept { restart_.store(Restart::requested, std::memory_order_release); }
+  [[nodiscard]] Restart restart() const noexcept {
+    return restart_.load(std::memory_order_acquire);
+  }
 
   // --- the socket thread (the single producer / consumer of these queues) ---
   // False when the queue is full (a burst of 64 commands within one cycle).
@@ -113,11 +131,11 @@ class ServeBridge final : public rt::CycleHook, public safety::EventSink {
 
   safety::EventSink& forward_;
   const rt::Loop* loop_ = nullptr;
-  telemetry::Writer* writer_ = nullptr;
+  std::atomic<telemetry::Writer*> writer_{nullptr};
   std::size_t channels_;
-  std::uint64_t status_every_;
-  std::uint64_t tap_every_;
-  std::uint64_t idle_every_;
+  std::uint64_t status_every_ = 1;
+  std::uint64_t tap_every_ = 1;
+  std::uint64_t idle_every_ = 1;
 
   telemetry::SpscRing<OperatorRequest> requests_{64};
   telemetry::SpscRing<CommandOutcome> outcomes_{64};
@@ -126,6 +144,8 @@ class ServeBridge final : public rt::CycleHook, public safety::EventSink {
   std::atomic<bool> tap_on_{false};
   std::atomic<std::uint64_t> tap_dropped_{0};
   std::atomic<bool> finish_{false};
+  std::atomic<Restart> restart_{Restart::none};
+  std::atomic<std::uint64_t> steps_seen_{0};
 
   // RT thread only.
   bool in_flight_ = false;

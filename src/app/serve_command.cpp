@@ -9,12 +9,15 @@
 #include <csignal>
 #include <cstdlib>
 #include <ctime>
+#include <fstream>
 #include <iostream>
+#include <sstream>
 #include <thread>
 
 #include "app/control_server.hpp"
 #include "app/event_feed.hpp"
 #include "app/exit_codes.hpp"
+#include "app/rig_host.hpp"
 #include "app/rig_setup.hpp"
 #include "app/serve_bridge.hpp"
 #include "rt/clock.hpp"
@@ -106,8 +109,56 @@ std::optional<std::string> parse_serve_options(const std::vector<std::string>& a
   return std::nullopt;
 }
 
+namespace {
+
+std::atomic<bool> g_reload{false};
+static_assert(std::atomic<bool>::is_always_lock_free);
+
+extern "C" void on_hangup(int) {
+  g_reload.store(true);
+}
+
+StaticStatus static_status(const ServedRig& rig, std::uint64_t generation) {
+  const RigSetup& setup = rig.setup();
+  StaticStatus info;
+  info.config = setup.source;
+  info.config_sha256 = setup.config_hash;
+  info.sets = rig.source().sets;
+  info.generation = generation;
+  info.backend = std::string(setup.backend->name());
+  info.period_s = setup.loop.period_s;
+  info.telemetry_dir = rig.telemetry_file().parent_path().string();
+  for (const auto& c : setup.channels) {
+    info.channels.push_back(
+        {c.name, std::string(c.controller->type()), c.controlled, c.safety.limits});
+  }
+  info.tests = setup.plan.tests;
+  return info;
+}
+
+// reload's and set's reply: what was applied, and the message (every error or reason).
+ControlServer::HandlerResult reply_of(const ConfigChange& change, const ServedRig& rig) {
+  if (!change.ok) return {false, {}, change.code, change.message};
+  telemetry::JsonWriter w;
+  w.begin_object().field("applied", std::string_view(change.applied));
+  w.field("message", std::string_view(change.message));
+  w.field("sha256", std::string_view(rig.setup().config_hash));
+  w.field("telemetry", rig.telemetry_file().string());
+  w.end_object();
+  return {true, protocol::members(w), {}, {}};
+}
+
+}  // namespace
+
 int serve_command(const ServeOptions& options) {
-  RigSetup setup = load_rig(options.config, {});
+  ConfigSource source{options.config, {}, {}};
+  {
+    std::ifstream in(source.file, std::ios::binary);
+    std::ostringstream text;
+    if (in) text << in.rdbuf();
+    source.text = text.str();
+  }
+  RigSetup setup = load_rig_text(source.text, source.file);
   if (!setup.ok()) {
     for (const auto& e : setup.errors) std::cerr << e.str() << "\n";
     return kExitConfig;
@@ -124,50 +175,32 @@ int serve_command(const ServeOptions& options) {
         "watchdog keeps {} s (set watchdog.heartbeat_timeout_s, or run.clock: real)",
         setup.source, setup.watchdog.timeout_s);
   }
-  setup.clock = ClockKind::real_time;  // a daemon drives a rig in real time, whatever run says
-
-  if (const auto opened = setup.backend->open(); !opened) {
-    setup.backend->close();
-    spdlog::error("cannot open the {} backend: {}", setup.backend->name(), opened.reason);
-    return kExitHal;
-  }
-  setup.backend->safe();
-
-  const std::filesystem::path out = std::filesystem::path(setup.out_dir) / utc_stamp();
-  std::error_code ec;
-  std::filesystem::create_directories(out, ec);
   std::vector<std::string> names;
   for (const auto& c : setup.channels) names.push_back(c.name);
 
-  telemetry::Writer writer(telemetry_columns(setup), setup.telemetry.ring_records,
-                           setup.telemetry.decimation);
   safety::EventLog events(4096);
   safety::EventLogWriter event_writer(0);  // a daemon keeps no copy (events.jsonl has them all)
   EventFeed feed;
   ServeBridge bridge(events, setup.loop.period_s, setup.channels.size());
-  StaticStatus info{
-      setup.source, std::string(setup.backend->name()), setup.loop.period_s, out.string(), {}};
-  for (const auto& c : setup.channels) {
-    info.channels.push_back(
-        {c.name, std::string(c.controller->type()), c.controlled, c.safety.limits});
-  }
-  info.tests = setup.plan.tests;
-  ControlServer server(bridge, feed, info,
-                       {[&] { return writer.written(); }, [&] { return writer.dropped(); },
-                        [&] { return events.dropped(); }});
+  const std::filesystem::path out = std::filesystem::path(setup.out_dir) / utc_stamp();
+  RigHost host(bridge, out);
+  ControlServer server(
+      bridge, feed, {},
+      {[&] { return host.rig().records_written(); }, [&] { return host.rig().records_dropped(); },
+       [&] { return events.dropped(); }});
   const auto fail = [&](int code, const std::string& what) {
     spdlog::error("{}", what);
     server.close();
+    host.stop();
     event_writer.stop();
-    writer.stop();
-    setup.backend->safe();
-    setup.backend->close();
     return code;
   };
-  if (const auto s = writer.start(out / "telemetry.csv", {"rigd serve", "config: " + setup.source});
-      !s) {
-    return fail(kExitIo, "cannot write telemetry: " + s.reason);
+  // The socket first: a missing group or a busy path must not leave an empty session folder.
+  if (const auto s = server.open(serve); !s) {
+    return fail(kExitConfig, "control socket " + serve.socket_path + ": " + s.reason);
   }
+  std::error_code ec;
+  std::filesystem::create_directories(out, ec);
   if (const auto s = event_writer.start(events, out / "events.jsonl", names,
                                         [&feed, &names](const safety::Event& e) {
                                           log_event(e, names);
@@ -176,35 +209,6 @@ int serve_command(const ServeOptions& options) {
       !s) {
     return fail(kExitIo, "cannot write events: " + s.reason);
   }
-  if (const auto s = server.open(serve); !s) {
-    return fail(kExitConfig, "control socket " + serve.socket_path + ": " + s.reason);
-  }
-
-  rt::RunPlan plan = setup.plan;
-  plan.duration_s = 1e300;  // a served test runs until the operator stops it
-  safety::OutputGate gate;
-  safety::Heartbeat heartbeat;
-  rt::CycleIo io;
-  io.events = &bridge;  // the bridge forwards to the event log and feeds the writer
-  bridge.set_telemetry(&writer);
-  io.gate = &gate;
-  io.heartbeat = &heartbeat;
-  rt::Cycle cycle(
-      *setup.backend, setup.channels, io, plan,
-      std::vector<telemetry::Window>(setup.channels.size(), telemetry::Window{0.0, 1e300, false}));
-  cycle.set_hook(&bridge);
-  rt::MonotonicClock clock;
-  rt::Loop loop(setup.loop, clock, cycle);
-  bridge.set_loop(loop);
-  safety::HeartbeatMonitor monitor;
-  if (const auto s = monitor.start(
-          heartbeat, gate, *setup.backend, setup.watchdog,
-          [](const safety::StallInfo& st) {
-            spdlog::critical("RT loop stalled for {:.3f} s: outputs revoked (safe)", st.silent_s);
-          });
-      !s) {
-    return fail(kExitHal, "cannot start the heartbeat watchdog: " + s.reason);
-  }
 
   g_bridge.store(&bridge);
   struct sigaction sa {};
@@ -212,46 +216,60 @@ int serve_command(const ServeOptions& options) {
   sigemptyset(&sa.sa_mask);
   ::sigaction(SIGTERM, &sa, nullptr);
   ::sigaction(SIGINT, &sa, nullptr);
+  struct sigaction hup {};
+  hup.sa_handler = on_hangup;
+  sigemptyset(&hup.sa_mask);
+  ::sigaction(SIGHUP, &hup, nullptr);
   std::signal(SIGPIPE, SIG_IGN);
 
-  std::atomic<bool> configured{false};
-  std::atomic<bool> finished{false};
-  SetupResult realtime = SetupResult::success();
-  rt::RealtimeOutcome outcome;
-  std::thread rt_thread([&] {
-    realtime = rt::apply_realtime(setup.loop.realtime, outcome);
-    configured.store(true, std::memory_order_release);
-    if (realtime) loop.run();
-    finished.store(true, std::memory_order_release);
-  });
-  while (!configured.load(std::memory_order_acquire)) {
-    std::this_thread::sleep_for(std::chrono::milliseconds(1));
-  }
-  for (const auto& w : outcome.warnings) spdlog::warn("real-time: {}", w);
-  // READY once the loop holds the outputs in SAFE and the socket takes clients.
-  while (realtime && bridge.status_version() == 0 && !finished.load()) {
-    std::this_thread::sleep_for(std::chrono::milliseconds(1));
-  }
+  std::vector<std::string> warnings;
+  const SetupResult up = host.start(std::move(source), std::move(setup), warnings);
+  for (const auto& w : warnings) spdlog::warn("real-time: {}", w);
   int code = kExitOk;
-  if (!realtime) {
-    spdlog::error("real-time set-up refused: {}", realtime.reason);
-    code = kExitRealtime;
+  if (!up) {
+    code = up.reason.starts_with("real-time") ? kExitRealtime : kExitHal;
+    spdlog::error("{}", up.reason);
   } else {
-    spdlog::info("serving {} on {} ({} channel(s), {} backend, telemetry in {})", setup.source,
-                 serve.socket_path, setup.channels.size(), setup.backend->name(), out.string());
+    const ServedRig& rig = host.rig();
+    server.set_info(static_status(rig, host.generation()));
+    const auto changed = [&](const ConfigChange& change) {
+      server.set_info(static_status(host.rig(), host.generation()));
+      return reply_of(change, host.rig());
+    };
+    server.on("reload", [&](const YAML::Node&) { return changed(host.reload()); });
+    server.on("set", [&](const YAML::Node& body) -> ControlServer::HandlerResult {
+      std::string key, value;
+      if (const auto err = protocol::text_arg(body, "key", key, true)) {
+        return {false, {}, protocol::ErrorCode::bad_argument, *err};
+      }
+      if (const auto err = protocol::text_arg(body, "value", value, true)) {
+        return {false, {}, protocol::ErrorCode::bad_argument, *err};
+      }
+      return changed(host.set(key, value));
+    });
+    spdlog::info("serving {} on {} ({} channel(s), {} backend, telemetry in {})",
+                 rig.setup().source, serve.socket_path, rig.setup().channels.size(),
+                 rig.setup().backend->name(), out.string());
     safety::systemd::notify_ready();
-    server.run([&] { return !finished.load(std::memory_order_acquire); });
+    server.run([&] {
+      if (g_reload.exchange(false)) {
+        const ConfigChange change = host.reload();
+        server.set_info(static_status(host.rig(), host.generation()));
+        spdlog::log(change.ok ? spdlog::level::info : spdlog::level::warn, "SIGHUP: {}",
+                    change.message);
+      }
+      return !host.rig().finished();
+    });
   }
   safety::systemd::notify_stopping();
-  rt_thread.join();
+  bridge.request_finish();  // a loop that never started, or one still running, ends here
+  host.stop();
   g_bridge.store(nullptr);
-  monitor.stop();
   server.close();
   event_writer.stop();
-  writer.stop();
-  setup.backend->safe();
-  setup.backend->close();
-  spdlog::info("stopped in {}; outputs safe", safety::name(cycle.state()));
+  const rt::Cycle* cycle = host.rig().cycle();
+  spdlog::info("stopped in {}; outputs safe",
+               cycle != nullptr ? safety::name(cycle->state()) : "SAFE");
   return code;
 }
 

@@ -33,7 +33,12 @@ usage: rigctl [--socket PATH] [--json] COMMAND
                               without TEST (or "default") the channels' own references
   stop | hold | resume        stop the test (ramp down), freeze or release the reference
   reset                       leave FAULT for SAFE once every trip condition has cleared
-  reload | set KEY=VALUE      (not implemented by this rigd yet)
+  reload                      re-read the rig file: gains retune live, anything else is
+                              applied in SAFE state (refused with the reasons otherwise); a
+                              file with errors changes nothing and lists them (file:line)
+  set KEY=VALUE               the running configuration plus one key (controller.kp=0.002,
+                              channels.NAME.controller.ki=..., loop.period_s=...), validated
+                              like the file; kept until the next reload
   watch SIG[,SIG...] [--rate HZ] [--duration S]
                               live values (force, position, reference, error, valve, ...;
                               <channel>.<signal> for other channels) and the station state
@@ -101,7 +106,11 @@ void print_status(const YAML::Node& r) {
              (d && !d.IsNull() ? " (" + num(d) + " s)" : std::string());
   }
   std::cout << pad("tests", 11) << (tests.empty() ? "none" : tests) << "\n";
-  std::cout << pad("config", 11) << text(r["config"]) << "\n";
+  const YAML::Node applied = r["applied"];
+  std::cout << pad("config", 11) << text(r["config"]) << " (sha256 "
+            << text(applied["sha256"]).substr(0, 12) << ", applied #" << text(applied["generation"])
+            << ")\n";
+  for (const auto& set : applied["sets"]) std::cout << pad("  set", 11) << text(set) << "\n";
   std::cout << pad("backend", 11) << text(r["backend"]) << ", period " << num(r["period_s"])
             << " s\n";
   std::cout << pad("loop", 11) << text(loop["cycles"]) << " cycles, " << text(loop["overruns"])
@@ -216,6 +225,9 @@ int one_shot(Connection& conn, const Args& a) {
     std::cerr << "rigctl " << cmd << ": " << error << "\n";
   } else if (cmd == "status") {
     print_status(reply);
+  } else if (cmd == "reload" || cmd == "set") {
+    std::cout << text(reply["message"]) << "(applied: " << text(reply["applied"]) << ", sha256 "
+              << text(reply["sha256"]) << ")\n";
   } else {
     std::cout << cmd << (a.words.size() > 1 ? " " + a.words[1] : "") << ": " << text(reply["from"])
               << " -> " << text(reply["state"]) << "\n";

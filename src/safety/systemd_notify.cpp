@@ -1,6 +1,7 @@
 #include "safety/systemd_notify.hpp"
 
 #include <systemd/sd-daemon.h>
+#include <time.h>
 
 #include <algorithm>
 #include <cstdint>
@@ -30,6 +31,14 @@ bool notify_ready() {
 }
 bool notify_stopping() {
   return send("STOPPING=1");
+}
+bool notify_reloading() {
+  timespec now{};
+  ::clock_gettime(CLOCK_MONOTONIC, &now);
+  const auto usec = static_cast<unsigned long long>(now.tv_sec) * 1000000ULL +
+                    static_cast<unsigned long long>(now.tv_nsec) / 1000ULL;
+  const std::string s = "RELOADING=1\nMONOTONIC_USEC=" + std::to_string(usec);
+  return send(s.c_str());
 }
 
 bool notify_status(std::string_view status) {

@@ -13,9 +13,12 @@ namespace rig::safety::systemd {
 [[nodiscard]] std::chrono::microseconds watchdog_interval();
 
 // Each returns true when the datagram was sent.
-bool notify_watchdog();                       // WATCHDOG=1
-bool notify_ready();                          // READY=1
-bool notify_stopping();                       // STOPPING=1
+bool notify_watchdog();  // WATCHDOG=1
+bool notify_ready();     // READY=1
+bool notify_stopping();  // STOPPING=1
+// RELOADING=1 with MONOTONIC_USEC (systemd 253 wants the time of the reload's start), before a
+// reload restarts the loop; READY=1 ends it.
+bool notify_reloading();
 bool notify_status(std::string_view status);  // STATUS=<status>, newlines replaced by spaces
 
 }  // namespace rig::safety::systemd

@@ -130,7 +130,7 @@ TEST(RealTimePath, ServeCommandDrainAndStatusPublishAllocateNothing) {
   cycle.set_hook(&bridge);
   rt::VirtualClock clock;
   rt::Loop loop(setup.loop, clock, cycle);  // only for its stats in the snapshot
-  bridge.set_loop(loop);
+  bridge.attach(loop, setup.loop.period_s, setup.channels.size());
   bridge.enable_tap(true);
   cycle.arm(0.0);
   std::uint64_t k = 0;

@@ -42,6 +42,9 @@ class Client {
     fd_ = -1;
   }
   [[nodiscard]] bool connected() const { return connected_; }
+  [[nodiscard]] int fd() const { return fd_; }
+  // True once a read found the connection closed by the server.
+  [[nodiscard]] bool at_eof() const { return eof_; }
   void send(const std::string& line) {
     const std::string data = line + "\n";
     ASSERT_EQ(::send(fd_, data.data(), data.size(), MSG_NOSIGNAL),
@@ -62,7 +65,10 @@ class Client {
       if (::poll(&p, 1, static_cast<int>(left.count())) <= 0) return std::nullopt;
       char b[4096];
       const ssize_t n = ::recv(fd_, b, sizeof b, 0);
-      if (n <= 0) return std::nullopt;
+      if (n <= 0) {
+        eof_ = true;  // the server closed the connection (or reset it)
+        return std::nullopt;
+      }
       buf_.append(b, static_cast<std::size_t>(n));
     }
   }
@@ -77,6 +83,7 @@ class Client {
  private:
   int fd_ = -1;
   bool connected_ = false;
+  bool eof_ = false;
   std::string buf_;
 };
 

@@ -119,13 +119,12 @@ TEST_F(ServeTest, BadJsonIsAnsweredAndTheConnectionSurvives) {
   EXPECT_EQ(str(r["id"]), "7");
 }
 
-TEST_F(ServeTest, UnknownCommandEchoesTheIdAndNotImplementedOnesSaySo) {
+TEST_F(ServeTest, UnknownCommandEchoesTheIdAndNamesTheKnownOnes) {
   Client c(socket_);
   const YAML::Node r = c.ask("{\"v\":1,\"id\":{\"n\":[1,\"x\"]},\"cmd\":\"launch\"}");
   EXPECT_EQ(code(r), "unknown_command");
   EXPECT_EQ(str(r["id"]["n"][1]), "x");
-  EXPECT_EQ(code(c.ask(cmd("reload"))), "not_implemented");
-  EXPECT_EQ(code(c.ask(cmd("set", ",\"key\":\"a\",\"value\":\"1\""))), "not_implemented");
+  EXPECT_NE(str(r["error"]["message"]).find("reload, set"), std::string::npos) << r;
 }
 
 TEST_F(ServeTest, UnprivilegedPeerMayWatchButNotMoveTheActuator) {
