@@ -89,6 +89,9 @@ SimBackend::SimBackend(SimConfig config, double period_s)
 
 SetupResult SimBackend::open() {
   safe();
+  // Opened again (rigd serve restarting its loop after a reload): the new loop's clock starts at
+  // 0, the simulated rig's own time goes on from the last read.
+  epoch_s_ = t_last_s_;
   return SetupResult::success();
 }
 
@@ -118,7 +121,7 @@ void SimBackend::safe() noexcept {
 
 StepStatus SimBackend::read(Sample& sample) noexcept {
   const double t0 = t_last_s_;
-  const double t = sample.t_s;
+  const double t = sample.t_s + epoch_s_;
   const bool time_ok = std::isfinite(t) && t >= t0 - 1e-12;
   injector_.evaluate(t0, time_ok ? t : t0, effects_);
   if (effects_.slow_read_s > 0.0) busy_wait(effects_.slow_read_s);

@@ -145,6 +145,7 @@ class SimBackend final : public hal::Backend {
   FaultInjector injector_;
   Effects effects_;
   double t_last_s_ = 0.0;  // time of the previous read: the plants' time
+  double epoch_s_ = 0.0;   // plant time at the loop's t = 0 (non-zero after a re-open)
   bool relay_energised_ = false;
 };
 

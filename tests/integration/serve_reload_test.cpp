@@ -202,6 +202,35 @@ TEST_F(ServeReloadTest, ALimitEditIsRefusedOutsideSafeAndAppliedInSafe) {
   EXPECT_EQ(read_table(session() / "telemetry-2.csv").sha256, str(r["sha256"]));
 }
 
+TEST_F(ServeReloadTest, ANewHalThatDoesNotOpenBringsThePreviousConfigurationBack) {
+  // A valid file for the PCI-1716/PCI-1723 rig: it loads, but this machine has no such boards.
+  std::ifstream in(RIG_SOURCE_DIR "/config/hardware/paper000-pci1716-pci1723.yaml");
+  std::stringstream hw;
+  hw << in.rdbuf();
+  const std::string hal = hw.str().substr(hw.str().find("\nhal:\n"));
+  std::string yaml = file_text();
+  const auto at = yaml.find("\nhal:\n");
+  const auto next = yaml.find("\n\n", at + 1);  // the sim hal block ends at a blank line
+  ASSERT_NE(at, std::string::npos);
+  yaml = yaml.substr(0, at) + hal + (next == std::string::npos ? "" : yaml.substr(next));
+  std::ofstream(dir_ / "rig.yaml") << yaml;
+
+  Client c(socket_);
+  const std::string sha = str(c.ask(cmd("status"))["applied"]["sha256"]);
+  const YAML::Node r = c.ask(cmd("reload"));
+  ASSERT_FALSE(ok(r)) << r;
+  EXPECT_EQ(code(r), "refused");
+  const std::string message = str(r["error"]["message"]);
+  EXPECT_NE(message.find("did not start"), std::string::npos) << message;
+  EXPECT_NE(message.find("previous configuration runs again"), std::string::npos) << message;
+  const YAML::Node s = c.ask(cmd("status"));
+  EXPECT_EQ(str(s["backend"]), "sim");
+  EXPECT_EQ(str(s["applied"]["sha256"]), sha);
+  EXPECT_EQ(str(s["applied"]["generation"]), "1");
+  ASSERT_TRUE(ok(c.ask(cmd("hydraulics", ",\"level\":\"low\"")))) << log_text();
+  EXPECT_EQ(str(c.ask(cmd("status"))["fault"]["latched"]), "false");
+}
+
 TEST_F(ServeReloadTest, SetValidatesItsKeyAndValueAndRetunesLikeAnEdit) {
   Client c(socket_);
   Ran ran = rigctl("set controller.kp=0.002");

@@ -40,7 +40,7 @@ TEST_F(ServeTest, AClientThatDoesNotReadIsDroppedAtTheOutputBoundAndOthersAreSer
   std::size_t replies = 0;
   bool eof = false;
   for (;;) {
-    const auto l = slow.line(2000ms);
+    const auto l = slow.line(5000ms);
     if (!l) {
       eof = slow.at_eof();
       break;

@@ -78,6 +78,41 @@ TEST(SimBackend, SameSeedGivesTheSameSamplesAndAnotherSeedDoesNot) {
   EXPECT_TRUE(differs);
 }
 
+// rigd serve restarts its loop after a reload in SAFE state: the new loop's clock starts at 0
+// again, on the same simulated rig, whose physics must continue where it was.
+TEST(SimBackend, ReopenedItReadsFromANewLoopsTimeZeroAndThePlantContinues) {
+  auto l = load("channels:\n  - plant: config/rigs/paper000.yaml\n");
+  ASSERT_TRUE(l.backend->open());
+  CommandSet cmd;
+  cmd.ch[0].valve_V = 0.5;
+  cmd.station.hydraulics = Hydraulics::high;
+  Sample s;
+  for (int k = 0; k <= 300; ++k) {
+    s.t_s = 1.0e-3 * k;
+    ASSERT_EQ(l.backend->read(s), StepStatus::ok) << k;
+    cmd.station.watchdog_toggle = (k % 2) == 0;
+    ASSERT_EQ(l.backend->write(cmd), StepStatus::ok);
+  }
+  const double t_before = l.sim().plant(0).time_s();
+  const double f_before = l.sim().plant(0).force_N();
+  ASSERT_NEAR(t_before, 0.3, 1e-9);
+  ASSERT_GT(std::abs(f_before), 10.0) << "the actuator loaded the specimen under the open valve";
+  l.backend->close();
+  ASSERT_TRUE(l.backend->open());
+  Sample again;
+  again.t_s = 0.0;
+  EXPECT_EQ(l.backend->read(again), StepStatus::ok) << "t = 0 of the new loop is not time going back";
+  // No time passed for the plant: it is where it was.
+  EXPECT_DOUBLE_EQ(l.sim().plant(0).time_s(), t_before);
+  EXPECT_DOUBLE_EQ(l.sim().plant(0).force_N(), f_before);
+  again.t_s = 1.0e-3;
+  EXPECT_EQ(l.backend->read(again), StepStatus::ok);
+  EXPECT_NEAR(l.sim().plant(0).time_s(), t_before + 1.0e-3, 1e-12);
+  // Time going back within one loop is still an error.
+  again.t_s = 0.5e-3;
+  EXPECT_EQ(l.backend->read(again), StepStatus::error);
+}
+
 TEST(SimBackend, NoiseHasTheConfiguredStandardDeviation) {
   auto l = load(kNoisy);
   // Static plant (valve at null): the force reading scatters around the true force.
