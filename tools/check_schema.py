@@ -89,39 +89,49 @@ def check_all(src, v):
     return 1 if failed else 0
 
 
+def misspell_first_key(section):
+    """Renames the section's first key other than `type` to key + "x"; returns the key."""
+    key = next(k for k in section if k != "type")
+    section[key + "x"] = section.pop(key)
+    return key
+
+
+def set_valve_limit(rig):
+    rig["channels"][0]["valve_limit_V"] = 25.0  # the Reader's range is (0, 10] V
+    return "channels[0].valve_limit_V = 25 (range (0, 10])"
+
+
+def set_unknown_controller(rig):
+    rig["channels"][0]["controller"]["type"] = "no_such_controller"
+    return "an unknown controller type"
+
+
+def misspell_controller_key(rig):
+    key = misspell_first_key(rig["channels"][0]["controller"])
+    return f"channels[0].controller.{key}x (misspelt {key})"
+
+
+def misspell_reference_key(rig):
+    # The reference's branches are written once under "definitions" and reached by "$ref": a
+    # validator that ignored the reference would accept this.
+    key = misspell_first_key(rig["channels"][0]["reference"])
+    return f"channels[0].reference.{key}x (misspelt {key}, behind a $ref)"
+
+
+BREAKAGES = [misspell_controller_key, set_valve_limit, set_unknown_controller,
+             misspell_reference_key]
+
+
 def check_negative(src, v):
     base = load(src / "config" / "sim.yaml")
     assert not errors(v["rig"], base), "config/sim.yaml must validate before it is broken"
     status = 0
-
-    misspelt = copy.deepcopy(base)
-    ctl = misspelt["channels"][0]["controller"]
-    key = next(k for k in ctl if k != "type")
-    ctl[key + "x"] = ctl.pop(key)
-    if not errors(v["rig"], misspelt):
-        print(f"FAIL: channels[0].controller.{key}x (misspelt {key}) was accepted")
-        status = 1
-
-    out_of_range = copy.deepcopy(base)
-    out_of_range["channels"][0]["valve_limit_V"] = 25.0  # the Reader's range is (0, 10] V
-    if not errors(v["rig"], out_of_range):
-        print("FAIL: channels[0].valve_limit_V = 25 (range (0, 10]) was accepted")
-        status = 1
-
-    unknown_type = copy.deepcopy(base)
-    unknown_type["channels"][0]["controller"]["type"] = "no_such_controller"
-    if not errors(v["rig"], unknown_type):
-        print("FAIL: an unknown controller type was accepted")
-        status = 1
-    # The reference's branches are written once under "definitions" and reached by "$ref": a
-    # validator that ignored the reference would accept this.
-    misspelt_ref = copy.deepcopy(base)
-    ref = misspelt_ref["channels"][0]["reference"]
-    key = next(k for k in ref if k != "type")
-    ref[key + "x"] = ref.pop(key)
-    if not errors(v["rig"], misspelt_ref):
-        print(f"FAIL: channels[0].reference.{key}x (misspelt {key}, behind a $ref) was accepted")
-        status = 1
+    for breakage in BREAKAGES:
+        broken = copy.deepcopy(base)
+        what = breakage(broken)
+        if not errors(v["rig"], broken):
+            print(f"FAIL: {what} was accepted")
+            status = 1
     if status == 0:
         print("ok: misspelt keys (inline and behind a $ref), out-of-range number and unknown "
               "controller type are all refused")

@@ -18,40 +18,12 @@
 
 #include "app/run.hpp"
 #include "sim/sim_backend.hpp"
+#include "support/telemetry_table.hpp"
 
 namespace rig {
 namespace {
 
-struct Csv {
-  std::vector<std::string> header;
-  std::vector<std::vector<double>> rows;
-  [[nodiscard]] std::size_t column(const std::string& name) const {
-    for (std::size_t i = 0; i < header.size(); ++i) {
-      if (header[i] == name) return i;
-    }
-    ADD_FAILURE() << "no column " << name;
-    return 0;
-  }
-};
-
-Csv read_csv(const std::filesystem::path& path) {
-  Csv csv;
-  std::ifstream f(path);
-  std::string line;
-  while (std::getline(f, line)) {
-    if (line.empty() || line[0] == '#') continue;
-    std::stringstream s(line);
-    std::string cell;
-    if (csv.header.empty()) {
-      while (std::getline(s, cell, ',')) csv.header.push_back(cell);
-      continue;
-    }
-    std::vector<double> row;
-    while (std::getline(s, cell, ',')) row.push_back(std::strtod(cell.c_str(), nullptr));
-    csv.rows.push_back(std::move(row));
-  }
-  return csv;
-}
+using Csv = testing::TelemetryTable;
 
 app::RigSetup default_job(std::vector<std::string> sets, const std::string& out) {
   sets.push_back("run.out_dir=" + out);
@@ -79,7 +51,7 @@ TEST(ClosedLoop, DefaultJobTracksTheSineOnEveryCycleAndEndsSafe) {
   EXPECT_LT(m.pe, 150.0);
   EXPECT_GT(m.samples, 4900u);
 
-  const Csv csv = read_csv(r.telemetry_csv);
+  const Csv csv = testing::read_telemetry(r.telemetry_csv);
   ASSERT_EQ(csv.rows.size(), r.stats.cycles);
   const auto t = csv.column("t_s");
   const auto e = csv.column("force.error_N");
@@ -135,7 +107,7 @@ TEST(ClosedLoop, ForceLimitBreachFaultsKeepsTelemetryToTheFaultAndEndsSafe) {
   EXPECT_GT(r.trip.value, 2000.0);
   EXPECT_DOUBLE_EQ(r.final_command.ch[0].valve_V, 0.0);
 
-  const Csv csv = read_csv(r.telemetry_csv);
+  const Csv csv = testing::read_telemetry(r.telemetry_csv);
   const auto t = csv.column("t_s");
   const auto fault = csv.column("fault");
   const auto valve = csv.column("force.valve_V");

@@ -9,6 +9,7 @@
 
 #include "app/rig_host.hpp"
 #include "serve_fixture.hpp"
+#include "support/telemetry_table.hpp"
 
 namespace rig {
 namespace {
@@ -50,43 +51,6 @@ class ServeReloadTest : public ServeTest {
     ASSERT_TRUE(ok(c.ask(cmd("hydraulics", ",\"level\":\"off\""))));
   }
 };
-
-// One telemetry file: its header's config_sha256 and its rows by column name.
-struct Table {
-  std::string sha256;
-  std::vector<std::string> names;
-  std::vector<std::vector<double>> rows;
-  [[nodiscard]] std::size_t col(const std::string& name) const {
-    for (std::size_t i = 0; i < names.size(); ++i) {
-      if (names[i] == name) return i;
-    }
-    ADD_FAILURE() << "no column " << name;
-    return 0;
-  }
-};
-
-Table read_table(const fs::path& csv) {
-  Table t;
-  std::ifstream in(csv);
-  std::string line;
-  while (std::getline(in, line)) {
-    if (line.starts_with("#")) {
-      const auto at = line.find("config_sha256: ");
-      if (at != std::string::npos) t.sha256 = line.substr(at + 15);
-      continue;
-    }
-    std::stringstream ss(line);
-    std::string cell;
-    if (t.names.empty()) {
-      while (std::getline(ss, cell, ',')) t.names.push_back(cell);
-      continue;
-    }
-    std::vector<double> row;
-    while (std::getline(ss, cell, ',')) row.push_back(std::strtod(cell.c_str(), nullptr));
-    t.rows.push_back(std::move(row));
-  }
-  return t;
-}
 
 TEST_F(ServeReloadTest, ABrokenFileIsRejectedWithItsLocationAndTheRunningConfigKeepsRunning) {
   Client c(socket_);
@@ -133,19 +97,19 @@ TEST_F(ServeReloadTest, AGainEditWhileRunningRetunesWithoutAStepInTheValveComman
   walk_to_safe(c);
   ASSERT_EQ(stop(), 0) << log_text();
 
-  const Table old_file = read_table(session() / "telemetry.csv");
-  const Table new_file = read_table(session() / "telemetry-2.csv");
-  EXPECT_EQ(old_file.sha256, sha);
-  EXPECT_EQ(new_file.sha256, str(r["sha256"]));
+  const testing::TelemetryTable old_file = testing::read_telemetry(session() / "telemetry.csv");
+  const testing::TelemetryTable new_file = testing::read_telemetry(session() / "telemetry-2.csv");
+  EXPECT_EQ(old_file.config_sha256, sha);
+  EXPECT_EQ(new_file.config_sha256, str(r["sha256"]));
   // Both files as one trace by cycle (the old file also holds the first cycles of the new
   // controller: the file switches a few cycles after the controller does).
   std::map<double, std::vector<double>> by_cycle;
   for (const auto* t : {&old_file, &new_file}) {
-    for (const auto& row : t->rows) by_cycle[row[t->col("cycle")]] = row;
+    for (const auto& row : t->rows) by_cycle[row[t->column("cycle")]] = row;
   }
-  const std::size_t cyc = old_file.col("cycle"), u = old_file.col("force.valve_V"),
-                    e = old_file.col("force.error_N"), p = old_file.col("force.p_V"),
-                    state = old_file.col("state");
+  const std::size_t cyc = old_file.column("cycle"), u = old_file.column("force.valve_V"),
+                    e = old_file.column("force.error_N"), p = old_file.column("force.p_V"),
+                    state = old_file.column("state");
   std::vector<std::vector<double>> trace;
   for (const auto& [k, row] : by_cycle) trace.push_back(row);
   // The swap: the first cycle whose proportional term is the new kp times the error.
@@ -199,7 +163,7 @@ TEST_F(ServeReloadTest, ALimitEditIsRefusedOutsideSafeAndAppliedInSafe) {
   EXPECT_GT(c.ask(cmd("status"))["loop"]["cycles"].as<double>(), 20.0);
   ASSERT_TRUE(ok(c.ask(cmd("hydraulics", ",\"level\":\"low\""))));
   ASSERT_EQ(stop(), 0) << log_text();
-  EXPECT_EQ(read_table(session() / "telemetry-2.csv").sha256, str(r["sha256"]));
+  EXPECT_EQ(testing::read_telemetry(session() / "telemetry-2.csv").config_sha256, str(r["sha256"]));
 }
 
 TEST_F(ServeReloadTest, ANewHalThatDoesNotOpenBringsThePreviousConfigurationBack) {

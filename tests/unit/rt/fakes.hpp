@@ -19,7 +19,8 @@ class ScriptedBackend final : public hal::Backend {
   CommandSet written;
   int writes = 0;
   int safe_calls = 0;
-  bool fail_read = false;
+  bool fail_read = false;  // a fault the HAL latches: read() fails until reset_faults()
+  int resets = 0;
 
   SetupResult open() override { return SetupResult::success(); }
   void close() noexcept override {}
@@ -36,6 +37,10 @@ class ScriptedBackend final : public hal::Backend {
     ++safe_calls;
     for (auto& ch : written.ch) ch.valve_V = 0.0;
     written.station.hydraulics = Hydraulics::off;
+  }
+  void reset_faults() noexcept override {
+    ++resets;
+    fail_read = false;
   }
   std::string_view name() const noexcept override { return "scripted"; }
 };

@@ -14,33 +14,10 @@ using safety::Command;
 using safety::FaultCode;
 using safety::StationState;
 
-// A backend with a fault of its own (a drive's lost heartbeat, say): read() fails while it is
-// latched, and only reset_faults() clears it.
-class LatchingBackend final : public hal::Backend {
- public:
-  bool latched = false;
-  int resets = 0;
-  CommandSet written;
-
-  SetupResult open() override { return SetupResult::success(); }
-  void close() noexcept override {}
-  StepStatus read(Sample&) noexcept override {
-    return latched ? StepStatus::error : StepStatus::ok;
-  }
-  StepStatus write(const CommandSet& c) noexcept override {
-    written = c;
-    return StepStatus::ok;
-  }
-  void safe() noexcept override { written.station.hydraulics = Hydraulics::off; }
-  void reset_faults() noexcept override {
-    ++resets;
-    latched = false;
-  }
-  std::string_view name() const noexcept override { return "latching"; }
-};
-
 struct Harness {
-  LatchingBackend hal;
+  // Its read failure stands for a fault of the HAL's own (a drive's lost heartbeat, say):
+  // latched, and only reset_faults() clears it.
+  testing::ScriptedBackend hal;
   std::vector<Channel> channels;
   RunPlan plan;
   std::uint64_t k = 0;
@@ -69,7 +46,7 @@ TEST(CycleReset, AnAcceptedResetClearsTheHalsLatchedFaultOnceAndLeavesHydraulics
   c.arm(0.0);
   h.step(c, Command::hydraulics_low);
   ASSERT_EQ(c.state(), StationState::hydraulics_low);
-  h.hal.latched = true;
+  h.hal.fail_read = true;
   h.step(c);
   ASSERT_EQ(c.state(), StationState::fault);
   ASSERT_EQ(c.interlock().first_trip().code, FaultCode::hal_read);
