@@ -5,6 +5,7 @@
 #include <signal.h>
 
 #include <cmath>
+#include <cstdio>
 #include <map>
 
 #include "app/rig_host.hpp"
@@ -132,6 +133,10 @@ TEST_F(ServeReloadTest, AGainEditWhileRunningRetunesWithoutAStepInTheValveComman
     du_max = std::max(du_max, std::abs(trace[i][u] - trace[i - 1][u]));
   }
   const double bound = du_max + 0.0012 * std::abs(trace[swap][e] - trace[swap - 1][e]);
+  std::printf(
+      "bumpless retune on the served sim: |du| at the swap %.3g V, bound %.3g V "
+      "(largest step of the 100 cycles before: %.3g V)\n",
+      std::abs(trace[swap][u] - trace[swap - 1][u]), bound, du_max);
   EXPECT_LE(std::abs(trace[swap][u] - trace[swap - 1][u]), bound)
       << "u " << trace[swap - 1][u] << " -> " << trace[swap][u] << " at cycle " << trace[swap][cyc];
 }
