@@ -101,7 +101,8 @@ TEST(SimBackend, ReopenedItReadsFromANewLoopsTimeZeroAndThePlantContinues) {
   ASSERT_TRUE(l.backend->open());
   Sample again;
   again.t_s = 0.0;
-  EXPECT_EQ(l.backend->read(again), StepStatus::ok) << "t = 0 of the new loop is not time going back";
+  EXPECT_EQ(l.backend->read(again), StepStatus::ok)
+      << "t = 0 of the new loop is not time going back";
   // No time passed for the plant: it is where it was.
   EXPECT_DOUBLE_EQ(l.sim().plant(0).time_s(), t_before);
   EXPECT_DOUBLE_EQ(l.sim().plant(0).force_N(), f_before);
