@@ -25,6 +25,8 @@
 #include "safety/heartbeat_monitor.hpp"
 #include "safety/systemd_notify.hpp"
 #include "telemetry/columns.hpp"
+#include "telemetry/header.hpp"
+#include "telemetry/json_writer.hpp"
 #include "telemetry/writer.hpp"
 
 namespace rig::app {
@@ -148,6 +150,22 @@ ControlServer::HandlerResult reply_of(const ConfigChange& change, const ServedRi
   return {true, protocol::members(w), {}, {}};
 }
 
+// The events.jsonl (and `events`) line of an applied change: not an RT event, so it has the
+// wall-clock time instead of t_s and cycle.
+std::string applied_event(const std::string& via, const ConfigChange& change, const RigHost& host) {
+  telemetry::JsonWriter w;
+  w.begin_object().field("utc", telemetry::utc_iso8601(std::chrono::system_clock::now()));
+  w.field("kind", std::string_view("config_applied")).field("via", std::string_view(via));
+  w.field("applied", std::string_view(change.applied));
+  w.field("sha256", std::string_view(host.rig().setup().config_hash));
+  w.field("generation", host.generation());
+  w.key("sets").begin_array();
+  for (const auto& set : host.rig().source().sets) w.value(std::string_view(set));
+  w.end_array().field("telemetry", host.rig().telemetry_file().string());
+  w.end_object();
+  return protocol::one_line(w);
+}
+
 }  // namespace
 
 int serve_command(const ServeOptions& options) {
@@ -232,11 +250,18 @@ int serve_command(const ServeOptions& options) {
   } else {
     const ServedRig& rig = host.rig();
     server.set_info(static_status(rig, host.generation()));
-    const auto changed = [&](const ConfigChange& change) {
+    const auto record = [&](const std::string& via, const ConfigChange& change) {
       server.set_info(static_status(host.rig(), host.generation()));
+      if (!change.ok || change.applied == "none") return;
+      const std::string line = applied_event(via, change, host);
+      event_writer.note(line);
+      feed.add(line);
+    };
+    const auto changed = [&](const std::string& via, const ConfigChange& change) {
+      record(via, change);
       return reply_of(change, host.rig());
     };
-    server.on("reload", [&](const YAML::Node&) { return changed(host.reload()); });
+    server.on("reload", [&](const YAML::Node&) { return changed("reload", host.reload()); });
     server.on("set", [&](const YAML::Node& body) -> ControlServer::HandlerResult {
       std::string key, value;
       if (const auto err = protocol::text_arg(body, "key", key, true)) {
@@ -245,7 +270,7 @@ int serve_command(const ServeOptions& options) {
       if (const auto err = protocol::text_arg(body, "value", value, true)) {
         return {false, {}, protocol::ErrorCode::bad_argument, *err};
       }
-      return changed(host.set(key, value));
+      return changed("set", host.set(key, value));
     });
     spdlog::info("serving {} on {} ({} channel(s), {} backend, telemetry in {})",
                  rig.setup().source, serve.socket_path, rig.setup().channels.size(),
@@ -254,7 +279,7 @@ int serve_command(const ServeOptions& options) {
     server.run([&] {
       if (g_reload.exchange(false)) {
         const ConfigChange change = host.reload();
-        server.set_info(static_status(host.rig(), host.generation()));
+        record("SIGHUP", change);
         spdlog::log(change.ok ? spdlog::level::info : spdlog::level::warn, "SIGHUP: {}",
                     change.message);
       }

@@ -158,17 +158,31 @@ void EventLogWriter::run() {
   file_ = nullptr;
 }
 
+void EventLogWriter::note(std::string json_line) {
+  const std::lock_guard lock(notes_mutex_);
+  notes_.push_back(std::move(json_line));
+}
+
 std::size_t EventLogWriter::drain() {
+  const auto write = [this](std::string line) {
+    line += '\n';
+    if (std::fwrite(line.data(), 1, line.size(), file_) != line.size()) write_failed_.store(true);
+  };
   batch_.clear();
   Event e;
   while (log_->pop(e)) {
     batch_.push_back(e);
-    std::string line = event_json(e, channel_names_);
-    line += '\n';
-    if (std::fwrite(line.data(), 1, line.size(), file_) != line.size()) write_failed_.store(true);
+    write(event_json(e, channel_names_));
   }
-  if (batch_.empty()) return 0;
+  std::vector<std::string> notes;
+  {
+    const std::lock_guard lock(notes_mutex_);
+    notes.swap(notes_);
+  }
+  for (auto& n : notes) write(std::move(n));
+  if (batch_.empty() && notes.empty()) return 0;
   if (std::fflush(file_) != 0) write_failed_.store(true);
+  if (batch_.empty()) return notes.size();
   {
     const std::lock_guard lock(events_mutex_);
     const std::size_t room = keep_at_most_ - std::min(keep_at_most_, events_.size());
@@ -180,7 +194,7 @@ std::size_t EventLogWriter::drain() {
   if (on_event_) {
     for (const Event& b : batch_) on_event_(b);
   }
-  return batch_.size();
+  return batch_.size() + notes.size();
 }
 
 }  // namespace rig::safety

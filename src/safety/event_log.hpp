@@ -97,6 +97,10 @@ class EventLogWriter {
                     std::vector<std::string> channel_names, Callback on_event = {});
   // Non-RT. Writes everything pushed before the call, closes the file, joins. Idempotent.
   void stop();
+  // Non-RT, any thread: a line of the file that is not an RT event (rigd serve's applied
+  // reloads), one JSON object without its newline. Written by the writer thread at its next
+  // drain, after the events drained with it; not kept for events() nor given to the callback.
+  void note(std::string json_line);
 
   // Any thread: a copy of the kept events (the first keep_at_most drained), in push order.
   [[nodiscard]] std::vector<Event> events() const;
@@ -123,6 +127,9 @@ class EventLogWriter {
   mutable std::mutex events_mutex_;
   std::vector<Event> events_;   // guarded by events_mutex_
   std::uint64_t not_kept_ = 0;  // guarded by events_mutex_
+
+  std::mutex notes_mutex_;
+  std::vector<std::string> notes_;  // guarded by notes_mutex_
 
   std::atomic<bool> stop_requested_{false};
   std::atomic<bool> write_failed_{false};

@@ -167,8 +167,23 @@ TEST_F(ServeReloadTest, ALimitEditIsRefusedOutsideSafeAndAppliedInSafe) {
   std::this_thread::sleep_for(100ms);
   EXPECT_GT(c.ask(cmd("status"))["loop"]["cycles"].as<double>(), 20.0);
   ASSERT_TRUE(ok(c.ask(cmd("hydraulics", ",\"level\":\"low\""))));
+  // The change is in the event history (the socket's and events.jsonl), the refusal is not.
+  const YAML::Node events = c.ask(cmd("events"));
+  int applied = 0;
+  for (const auto& e : events["events"]) {
+    if (str(e["kind"]) != "config_applied") continue;
+    ++applied;
+    EXPECT_EQ(str(e["applied"]), "restart");
+    EXPECT_EQ(str(e["sha256"]), str(r["sha256"]));
+  }
+  EXPECT_EQ(applied, 1) << events;
   ASSERT_EQ(stop(), 0) << log_text();
   EXPECT_EQ(testing::read_telemetry(session() / "telemetry-2.csv").config_sha256, str(r["sha256"]));
+  std::ifstream jsonl(session() / "events.jsonl");
+  std::string all((std::istreambuf_iterator<char>(jsonl)), std::istreambuf_iterator<char>());
+  EXPECT_NE(all.find("\"kind\":\"config_applied\",\"via\":\"reload\",\"applied\":\"restart\""),
+            std::string::npos)
+      << all;
 }
 
 TEST_F(ServeReloadTest, ANewHalThatDoesNotOpenBringsThePreviousConfigurationBack) {

@@ -4,6 +4,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <atomic>
+#include <chrono>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -226,6 +227,29 @@ TEST_F(EventLogFile, KeepingNoneStillWritesAndCallsBackForEveryEvent) {
   EXPECT_EQ(writer.events_not_kept(), 50u);
   EXPECT_EQ(seen, 50u);
   EXPECT_EQ(lines().size(), 50u);
+}
+
+TEST_F(EventLogFile, NotesAreWrittenAfterTheEventsBeforeThemAndNeverKeptOrCalledBack) {
+  EventLog log(64);
+  EventLogWriter writer;
+  std::uint64_t seen = 0;
+  ASSERT_TRUE(writer.start(log, path_, names_, [&](const Event&) { ++seen; }).ok);
+  ASSERT_TRUE(log.push(make(EventKind::state_changed, 1)));
+  // Wait until the writer has drained the first event, so the note comes after it in the file.
+  for (int i = 0; i < 2000 && writer.events().empty(); ++i) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  }
+  ASSERT_EQ(writer.events().size(), 1u);
+  writer.note(R"({"kind":"config_applied","applied":"gains","generation":2})");
+  writer.note(R"({"kind":"config_applied","applied":"restart","generation":3})");
+  writer.stop();  // the notes given before stop() are on disk after it
+  const auto nodes = parsed();
+  ASSERT_EQ(nodes.size(), 3u);
+  EXPECT_EQ(nodes[0]["cycle"].as<std::uint64_t>(), 1u);
+  EXPECT_EQ(nodes[1]["applied"].as<std::string>(), "gains");
+  EXPECT_EQ(nodes[2]["generation"].as<int>(), 3);
+  EXPECT_EQ(writer.events().size(), 1u);
+  EXPECT_EQ(seen, 1u);
 }
 
 TEST(EventLog, CountsEventsThatFindTheRingFull) {
