@@ -95,9 +95,11 @@ TEST_F(ServeProfileTest, StartWithATestNameRunsThatProfilesReference) {
     const double t = s["t_s"].as<double>();
     if (t > 0.6) {
       // Program time lags loop time by any skipped ticks: compare where the step is flat or
-      // allow for 50 ms of lag on its edge.
+      // allow for 50 ms of lag on its edge. It may also lead the snapshot's t_s by a few
+      // periods (the program advances by one period when it evaluates; 1 ms on the edge's
+      // steepest part is ~5 N): allow 5 ms of lead.
       const double r = s["channels"][0]["reference"].as<double>();
-      EXPECT_LE(r, step_1kN(t) + 1e-6) << "t " << t;
+      EXPECT_LE(r, step_1kN(t + 0.005) + 1e-6) << "t " << t;
       EXPECT_GE(r, step_1kN(t - 0.05) - 1e-6) << "t " << t;
       ++seen;
     }
