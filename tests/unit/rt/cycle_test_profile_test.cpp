@@ -47,6 +47,7 @@ struct Rig {
   std::vector<Channel> channels;
   RunPlan plan;
   std::uint64_t k = 0;
+  std::unique_ptr<Cycle> cycle;
 
   explicit Rig(double duration_s = std::numeric_limits<double>::infinity()) {
     channels.push_back(channel("force", std::make_unique<Sine>(300.0, 1.0)));
@@ -72,6 +73,14 @@ struct Rig {
     }
     ASSERT_EQ(c.state(), StationState::hydraulics_high);
   }
+  // A cycle over this rig, armed at t = 0 and pressurised to HYDRAULICS_HIGH.
+  Cycle& pressurised() {
+    cycle =
+        std::make_unique<Cycle>(hal, channels, CycleIo{}, plan, std::vector<telemetry::Window>{});
+    cycle->arm(0.0);
+    pressurise(*cycle);
+    return *cycle;
+  }
   // Steps until the station leaves `state` (at most n cycles).
   void step_while(Cycle& c, StationState state, int n) {
     for (int i = 0; i < n && c.state() == state; ++i) step(c);
@@ -80,9 +89,7 @@ struct Rig {
 
 TEST(CycleTestProfile, StartWithATestIndexFollowsTheProfileAndUnnamedChannelsTheirOwn) {
   Rig rig;
-  Cycle cycle(rig.hal, rig.channels, {}, rig.plan, {});
-  cycle.arm(0.0);
-  rig.pressurise(cycle);
+  Cycle& cycle = rig.pressurised();
   cycle.command(Command::start, 0);
   const Sine profile(500.0, 2.0);  // the profile's trajectory, evaluated independently
   for (int i = 0; i < 400; ++i) {
@@ -98,9 +105,7 @@ TEST(CycleTestProfile, StartWithATestIndexFollowsTheProfileAndUnnamedChannelsThe
 
 TEST(CycleTestProfile, StartWithoutATestFollowsTheChannelsOwnReferencesAfterAProfileRan) {
   Rig rig;
-  Cycle cycle(rig.hal, rig.channels, {}, rig.plan, {});
-  cycle.arm(0.0);
-  rig.pressurise(cycle);
+  Cycle& cycle = rig.pressurised();
   cycle.command(Command::start, 0);
   for (int i = 0; i < 100; ++i) rig.step(cycle);
   cycle.command(Command::stop);
@@ -124,9 +129,7 @@ TEST(CycleTestProfile, ATestsDurationEndsItWithTheNormalStopAndAHoldDoesNotUseIt
   Rig rig(kDuration_s);
   rig.channels[0].stop_target = 25.0;
   rig.channels[0].stop_rate = 1000.0;  // N/s: a ramp of some cycles, so STOPPING is seen
-  Cycle cycle(rig.hal, rig.channels, {}, rig.plan, {});
-  cycle.arm(0.0);
-  rig.pressurise(cycle);
+  Cycle& cycle = rig.pressurised();
   cycle.command(Command::start, 0);
   for (int i = 0; i < 50; ++i) rig.step(cycle);
   cycle.command(Command::hold);
@@ -152,9 +155,7 @@ TEST(CycleTestProfile, ATestsDurationEndsItWithTheNormalStopAndAHoldDoesNotUseIt
 
 TEST(CycleTestProfile, AnIndexThePlanDoesNotHaveStartsNothing) {
   Rig rig;
-  Cycle cycle(rig.hal, rig.channels, {}, rig.plan, {});
-  cycle.arm(0.0);
-  rig.pressurise(cycle);
+  Cycle& cycle = rig.pressurised();
   cycle.command(Command::start, 1);
   for (int i = 0; i < 10; ++i) rig.step(cycle);
   EXPECT_EQ(cycle.state(), StationState::hydraulics_high);
