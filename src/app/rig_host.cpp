@@ -15,14 +15,6 @@ namespace {
 
 using protocol::ErrorCode;
 
-std::optional<std::string> read_file(const std::string& file) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) return std::nullopt;
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 ConfigChange refused(ErrorCode code, std::string message) {
   return {false, code, {}, std::move(message)};
 }
@@ -54,6 +46,15 @@ bool wait_restart_answer(const ServeBridge& bridge, const ServedRig& rig) {
 }
 
 }  // namespace
+
+std::optional<ConfigSource> read_config_source(const std::string& file) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in) return std::nullopt;
+  std::ostringstream s;
+  s << in.rdbuf();
+  if (in.bad()) return std::nullopt;
+  return ConfigSource{file, s.str(), {}};
+}
 
 SetPath resolve_set_key(const std::string& key, const std::vector<std::string>& channel_names) {
   const auto dot = key.find('.');
@@ -109,14 +110,12 @@ void RigHost::stop() {
 }
 
 ConfigChange RigHost::reload() {
-  ConfigSource source{rig_->source().file, {}, {}};
-  const auto text = read_file(source.file);
-  if (!text) {
+  auto source = read_config_source(rig_->source().file);
+  if (!source) {
     return refused(ErrorCode::refused, "reload rejected, the running configuration is kept:\n  " +
-                                           source.file + ": cannot read the file");
+                                           rig_->source().file + ": cannot read the file");
   }
-  source.text = *text;
-  return apply(std::move(source));
+  return apply(std::move(*source));
 }
 
 ConfigChange RigHost::set(const std::string& key, const std::string& value) {

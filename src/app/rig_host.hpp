@@ -21,6 +21,7 @@
 
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -64,6 +65,10 @@ class RigHost {
   std::uint64_t generation_ = 0;
   unsigned files_ = 0;
 };
+
+// The rig file's text, read once: what serve starts from and a reload re-reads. Empty when the
+// file cannot be read.
+std::optional<ConfigSource> read_config_source(const std::string& file);
 
 // `set`'s key as an override path of the rig file: "channels.<name>." becomes the channel's
 // index, and a key outside every top-level section ("controller.kp") means the only channel's

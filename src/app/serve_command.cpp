@@ -9,9 +9,7 @@
 #include <csignal>
 #include <cstdlib>
 #include <ctime>
-#include <fstream>
 #include <iostream>
-#include <sstream>
 #include <thread>
 
 #include "app/control_server.hpp"
@@ -169,13 +167,12 @@ std::string applied_event(const std::string& via, const ConfigChange& change, co
 }  // namespace
 
 int serve_command(const ServeOptions& options) {
-  ConfigSource source{options.config, {}, {}};
-  {
-    std::ifstream in(source.file, std::ios::binary);
-    std::ostringstream text;
-    if (in) text << in.rdbuf();
-    source.text = text.str();
+  std::optional<ConfigSource> read = read_config_source(options.config);
+  if (!read) {
+    std::cerr << options.config << ": cannot open file\n";
+    return kExitConfig;
   }
+  ConfigSource source = std::move(*read);
   RigSetup setup = load_rig_text(source.text, source.file);
   if (!setup.ok()) {
     for (const auto& e : setup.errors) std::cerr << e.str() << "\n";

@@ -333,6 +333,7 @@ TEST(ControlServer, RegisteredHandlerAnswersItsCommand) {
 struct Refusal {
   int code;
   std::string err;
+  bool session_made;  // a session folder was created under run.out_dir
 };
 Refusal serve_refusal(const std::string& name, const std::string& serve_yaml) {
   const fs::path dir = fs::temp_directory_path() / ("rigd_serve_refusal_" + name);
@@ -353,8 +354,9 @@ Refusal serve_refusal(const std::string& name, const std::string& serve_yaml) {
   std::ifstream err(dir / "err");
   std::stringstream es;
   es << err.rdbuf();
+  const bool session = fs::exists(dir / "runs");
   fs::remove_all(dir);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, es.str()};
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, es.str(), session};
 }
 
 TEST(ServeStartup, AMissingGroupIsAnErrorNamingIt) {
@@ -364,6 +366,22 @@ TEST(ServeStartup, AMissingGroupIsAnErrorNamingIt) {
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.err.find("no-such-group-rigd"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(sock));
+  EXPECT_FALSE(r.session_made) << "the socket is checked before the session folder is made";
+}
+
+TEST(ServeStartup, AMissingConfigFileIsAnErrorNamingIt) {
+  const fs::path missing = fs::temp_directory_path() / "rigd_serve_no_such_file.yaml";
+  const fs::path err = fs::temp_directory_path() / "rigd_serve_no_such_file.err";
+  const std::string command =
+      RIG_BINARY_DIR "/src/app/rigd serve --config " + missing.string() + " 2>" + err.string();
+  const int status = std::system(command.c_str());
+  std::ifstream in(err);
+  std::stringstream text;
+  text << in.rdbuf();
+  fs::remove(err);
+  EXPECT_EQ(WIFEXITED(status) ? WEXITSTATUS(status) : -1, 2);
+  EXPECT_NE(text.str().find(missing.string() + ": cannot open file"), std::string::npos)
+      << text.str();
 }
 
 TEST(ServeStartup, BadServeKeysAreConfigErrorsWithTheirLocation) {
