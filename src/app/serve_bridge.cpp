@@ -33,7 +33,7 @@ void ServeBridge::attach(const rt::Loop& loop, double period_s, std::size_t chan
   in_flight_ = false;
   off_sent_ = false;
   finished_ = false;
-  steps_ = 0;
+  steps_.store(0, std::memory_order_release);
   restart_.store(Restart::none, std::memory_order_release);
 }
 
@@ -75,7 +75,8 @@ void ServeBridge::before_step(rt::Cycle& cycle) noexcept {
 }
 
 void ServeBridge::after_step(const rt::Cycle& cycle, const telemetry::Record& record) noexcept {
-  ++steps_;
+  const std::uint64_t steps = steps_.load(std::memory_order_relaxed) + 1;
+  steps_.store(steps, std::memory_order_release);
   if (in_flight_) {
     // Every request the supervisor judges is reported; this is a guard, not a path.
     in_flight_ = false;
@@ -92,9 +93,8 @@ void ServeBridge::after_step(const rt::Cycle& cycle, const telemetry::Record& re
   }
   const bool changed =
       status_.version() == 0 || static_cast<std::uint8_t>(cycle.state()) != last_state_;
-  if (changed || steps_ % status_every_ == 0) publish(cycle, record);
+  if (changed || steps % status_every_ == 0) publish(cycle, record);
   last_state_ = static_cast<std::uint8_t>(cycle.state());
-  steps_seen_.fetch_add(1, std::memory_order_release);
 }
 
 void ServeBridge::publish(const rt::Cycle& cycle, const telemetry::Record& record) noexcept {

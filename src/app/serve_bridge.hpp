@@ -93,7 +93,7 @@ class ServeBridge final : public rt::CycleHook, public safety::EventSink {
   // Non-RT: cycles completed by the attached loop (a writer switched before the count moved on
   // twice is no longer used by the RT thread).
   [[nodiscard]] std::uint64_t steps() const noexcept {
-    return steps_seen_.load(std::memory_order_acquire);
+    return steps_.load(std::memory_order_acquire);
   }
 
   // Non-RT: ends the loop at its next cycle if the station is SAFE, for a reload that needs SAFE
@@ -145,14 +145,15 @@ class ServeBridge final : public rt::CycleHook, public safety::EventSink {
   std::atomic<std::uint64_t> tap_dropped_{0};
   std::atomic<bool> finish_{false};
   std::atomic<Restart> restart_{Restart::none};
-  std::atomic<std::uint64_t> steps_seen_{0};
+  // Written by the RT thread only (a plain load and store, no read-modify-write), reset by
+  // attach(); read by steps().
+  std::atomic<std::uint64_t> steps_{0};
 
   // RT thread only.
   bool in_flight_ = false;
   OperatorRequest current_;
   bool off_sent_ = false;
   bool finished_ = false;
-  std::uint64_t steps_ = 0;
   std::uint8_t last_state_ = 0;
 };
 

@@ -7,6 +7,7 @@
 #include "app/rig_setup.hpp"
 #include "app/scenario.hpp"
 #include "app/serve_bridge.hpp"
+#include "control/controller_handoff.hpp"
 #include "rt/clock.hpp"
 #include "rt/cycle.hpp"
 #include "safety/event_log.hpp"
@@ -171,6 +172,48 @@ TEST(RealTimePath, ServeCommandDrainAndStatusPublishAllocateNothing) {
   EXPECT_GE(writer.written(), 2900u);
   EXPECT_LE(writer.written(), 2900u + 2u);
   std::filesystem::remove(csv);
+  setup.backend->close();
+}
+
+// A live retune's swap happens on the RT thread: the cycle that takes the offered controller
+// (and tells it bumpless_from) allocates nothing, nor do the cycles after it.
+TEST(RealTimePath, LiveRetuneTakeoverAllocatesNothing) {
+  app::RigSetup setup = app::load_rig(RIG_SOURCE_DIR "/config/sim.yaml", {});
+  app::RigSetup retuned =
+      app::load_rig(RIG_SOURCE_DIR "/config/sim.yaml", {"channels.0.controller.kp=0.0024"});
+  ASSERT_TRUE(setup.ok() && retuned.ok());
+  ASSERT_TRUE(setup.backend->open().ok);
+  setup.plan.duration_s = 1e6;
+  control::ControllerHandoff handoff;
+  rt::CycleIo io;
+  io.handoffs = &handoff;
+  rt::Cycle cycle(*setup.backend, setup.channels, io, setup.plan,
+                  {telemetry::Window{0.0, 1e9, false}});
+  cycle.arm(0.0);
+  std::uint64_t k = 0;
+  const auto steps = [&](int n) {
+    for (int i = 0; i < n; ++i, ++k) {
+      (void)cycle.step(static_cast<double>(k) * 1e-3, k, rt::monotonic_ns(), 0.0);
+    }
+  };
+  using safety::Command;
+  for (const Command c : {Command::hydraulics_low, Command::hydraulics_high, Command::start}) {
+    cycle.command(c);
+    steps(300);
+  }
+  ASSERT_EQ(cycle.state(), safety::StationState::running);
+  const control::Controller* next = retuned.channels[0].controller.get();
+  ASSERT_TRUE(handoff.offer(retuned.channels[0].controller));
+  long allocations = 0;
+  {
+    const testing::CountAllocations counter;
+    steps(500);
+    allocations = counter.count();
+  }
+  EXPECT_EQ(allocations, 0);
+  EXPECT_EQ(setup.channels[0].controller.get(), next) << "the offered controller took over";
+  EXPECT_NE(handoff.collect(), nullptr);
+  EXPECT_EQ(cycle.state(), safety::StationState::running);
   setup.backend->close();
 }
 

@@ -29,6 +29,17 @@ std::string joined(const std::vector<config::Error>& errors) {
   return s;
 }
 
+// The load reported exactly one error: at `key`, on `line` of test.yaml, its message holding
+// `text` ("" = any message).
+void expect_one_error(const Loaded& l, const std::string& key, int line,
+                      const std::string& text = {}) {
+  ASSERT_EQ(l.errors.size(), 1U) << joined(l.errors);
+  EXPECT_EQ(l.errors[0].key, key);
+  const std::string where = "test.yaml:" + std::to_string(line) + ":";
+  EXPECT_EQ(l.errors[0].where.rfind(where, 0), 0U) << l.errors[0].where;
+  EXPECT_NE(l.errors[0].message.find(text), std::string::npos) << l.errors[0].message;
+}
+
 // Lines: the part under test always starts on line 9.
 constexpr const char* kHead = R"(hal:
   backend: composite
@@ -64,20 +75,14 @@ TEST(CompositeConfig, ACompositePartIsRefusedAtItsBackendKey) {
         composite: {parts: [{backend: socketcan}]}
 )");
   EXPECT_EQ(l.backend, nullptr);
-  ASSERT_EQ(l.errors.size(), 1U) << joined(l.errors);
-  EXPECT_EQ(l.errors[0].key, "hal.composite.parts[1].backend");
-  EXPECT_EQ(l.errors[0].where.rfind("test.yaml:9:", 0), 0U) << l.errors[0].where;
-  EXPECT_NE(l.errors[0].message.find("cannot itself be composite"), std::string::npos);
+  expect_one_error(l, "hal.composite.parts[1].backend", 9, "cannot itself be composite");
 }
 
 TEST(CompositeConfig, AnUnknownPartBackendIsReportedAtItsKey) {
   const auto l = load(std::string(kHead) + R"(      - backend: simulated
 )");
   EXPECT_EQ(l.backend, nullptr);
-  ASSERT_EQ(l.errors.size(), 1U) << joined(l.errors);
-  EXPECT_EQ(l.errors[0].key, "hal.composite.parts[1].backend");
-  EXPECT_EQ(l.errors[0].where.rfind("test.yaml:9:", 0), 0U) << l.errors[0].where;
-  EXPECT_NE(l.errors[0].message.find("'simulated'"), std::string::npos);
+  expect_one_error(l, "hal.composite.parts[1].backend", 9, "'simulated'");
 }
 
 TEST(CompositeConfig, AnErrorInsideAPartPointsIntoThatPart) {
@@ -89,9 +94,7 @@ TEST(CompositeConfig, AnErrorInsideAPartPointsIntoThatPart) {
             - valve: {device: dac, channel: 0, range_V: [-10, 10]}
           bogus_key: 1
 )");
-  ASSERT_EQ(l.errors.size(), 1U) << joined(l.errors);
-  EXPECT_EQ(l.errors[0].key, "hal.composite.parts[1].daq.bogus_key");
-  EXPECT_EQ(l.errors[0].where.rfind("test.yaml:15:", 0), 0U) << l.errors[0].where;
+  expect_one_error(l, "hal.composite.parts[1].daq.bogus_key", 15);
 }
 
 TEST(CompositeConfig, AnEmptyPartListIsAnError) {
